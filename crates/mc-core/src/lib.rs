@@ -1,0 +1,43 @@
+//! The numeric layer shared by every montecarlo crate.
+//!
+//! - [`Float`]: one sealed trait, implemented for `f32` and `f64` only, whose math goes through
+//!   num-traits with libm (so it works without `std`), with glam's vectors as associated types.
+//! - Constants per precision: [`Float::ONE_MINUS_EPSILON`], π, 2π, 1/π, 1/(2π), 1/(4π).
+//! - Exact canonical uniforms from random bits: [`Float::from_canonical_u32`],
+//!   [`Float::from_canonical_u64`], always in `[0, 1)`.
+//! - Safe math with a stated NaN policy: [`safe_sqrt`], [`safe_asin`], [`safe_acos`].
+//! - Distances in ulps for tests: [`ulp`].
+//! - The interfaces the crates meet at: [`Sampler`] (uniforms → distribution, with pdf and
+//!   inverse) and [`UniformSource`] (where the uniforms come from).
+//!
+//! ```
+//! use mc_core::Float;
+//! fn half_turn<F: Float>() -> F { F::TWO_PI * F::from_f64(0.5) }
+//! assert_eq!(half_turn::<f32>(), core::f32::consts::PI);
+//! assert!(f64::ONE_MINUS_EPSILON < 1.0);
+//! ```
+#![no_std]
+#![forbid(unsafe_code)]
+
+#[cfg(feature = "std")]
+extern crate std;
+
+mod float;
+mod safe;
+mod sampler;
+pub mod ulp;
+mod vector;
+
+pub use float::Float;
+pub use safe::{safe_acos, safe_asin, safe_sqrt};
+pub use sampler::{Sampler, UniformSource};
+pub use vector::{Vector2, Vector3};
+
+/// Re-exported so that downstream crates name one glam version.
+pub use glam;
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
