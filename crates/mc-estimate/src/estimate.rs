@@ -1,0 +1,113 @@
+use crate::EstimateError;
+use crate::special::{normal_quantile, student_t_quantile};
+
+/// Degrees of freedom above which the normal quantile replaces Student's t (the two differ by
+/// less than 0.03% at 95% there).
+const NORMAL_ABOVE_DEGREES_OF_FREEDOM: u64 = 10_000;
+
+/// A Monte Carlo estimate with its error: the value, the variance of the mean and what it rests
+/// on. All in f64, whatever precision the integrand ran in.
+///
+/// ```
+/// use mc_estimate::Estimate;
+/// let estimate = Estimate { value: 2.0, variance_of_mean: 0.01, samples: 1000, degrees_of_freedom: 999, non_finite: 0 };
+/// assert_eq!(estimate.standard_error(), 0.1);
+/// let interval = estimate.confidence_interval(0.95).unwrap();
+/// assert!(interval.lower < 2.0 && 2.0 < interval.upper);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Estimate {
+    /// The estimate of the integral.
+    pub value: f64,
+    /// The estimated variance of `value`, σ̂²/n; +∞ when it cannot be estimated (n < 2).
+    pub variance_of_mean: f64,
+    /// The number of finite terms averaged (samples, or replicates for RQMC).
+    pub samples: u64,
+    /// Degrees of freedom of the variance estimate: n − 1 for i.i.d. terms, R − 1 for R
+    /// replicates.
+    pub degrees_of_freedom: u64,
+    /// Terms that were NaN or ±∞ and were left out; non-zero means the value is suspect.
+    pub non_finite: u64,
+}
+
+/// A two-sided confidence interval.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConfidenceInterval {
+    /// The lower bound.
+    pub lower: f64,
+    /// The upper bound.
+    pub upper: f64,
+    /// The nominal coverage, e.g. 0.95.
+    pub level: f64,
+}
+
+impl ConfidenceInterval {
+    /// Whether `x` lies in [lower, upper]; false for NaN.
+    pub fn contains(&self, x: f64) -> bool {
+        self.lower <= x && x <= self.upper
+    }
+
+    /// (upper − lower)/2.
+    pub fn half_width(&self) -> f64 {
+        0.5 * (self.upper - self.lower)
+    }
+}
+
+impl Estimate {
+    /// √(variance of the mean).
+    pub fn standard_error(&self) -> f64 {
+        libm::sqrt(self.variance_of_mean)
+    }
+
+    /// standard error / |value|; +∞ for a zero value with a non-zero error, 0 for an exact 0.
+    pub fn relative_error(&self) -> f64 {
+        let standard_error = self.standard_error();
+        if standard_error == 0.0 {
+            0.0
+        } else {
+            standard_error / self.value.abs()
+        }
+    }
+
+    /// The quantile multiplying the standard error at confidence `level`: Student's t with
+    /// [`Estimate::degrees_of_freedom`] for up to 10⁴ degrees of freedom, the normal beyond.
+    pub fn critical_value(&self, level: f64) -> Result<f64, EstimateError> {
+        if !(level > 0.0 && level < 1.0) {
+            return Err(EstimateError::InvalidConfidenceLevel);
+        }
+        let p = 0.5 + 0.5 * level;
+        Ok(match self.degrees_of_freedom {
+            0 => f64::INFINITY,
+            dof if dof <= NORMAL_ABOVE_DEGREES_OF_FREEDOM => student_t_quantile(p, dof as f64),
+            _ => normal_quantile(p),
+        })
+    }
+
+    /// The half-width of the confidence interval at `level`.
+    pub fn half_width(&self, level: f64) -> Result<f64, EstimateError> {
+        let critical = self.critical_value(level)?;
+        let standard_error = self.standard_error();
+        // 0·∞ would be NaN: a known-exact estimate has a zero-width interval.
+        Ok(if standard_error == 0.0 {
+            0.0
+        } else {
+            critical * standard_error
+        })
+    }
+
+    /// value ± t·σ̂/√n at confidence `level` (for example 0.95).
+    pub fn confidence_interval(&self, level: f64) -> Result<ConfidenceInterval, EstimateError> {
+        let half_width = self.half_width(level)?;
+        Ok(ConfidenceInterval {
+            lower: self.value - half_width,
+            upper: self.value + half_width,
+            level,
+        })
+    }
+
+    /// (value − truth)/standard error: the unbiasedness z-score against a known answer.
+    pub fn z_score(&self, truth: f64) -> f64 {
+        (self.value - truth) / self.standard_error()
+    }
+}

@@ -1,0 +1,107 @@
+//! Multi-threaded runs that are bit-identical for any number of threads.
+//!
+//! The samples are cut into fixed chunks; chunk c gets its own estimator and its own source
+//! (for example [`mc_rng::Pcg32::from_seed_and_index`]`(seed, c)`), starts at sample index
+//! c·chunk_size, and the chunk accumulators are merged in chunk order. Which thread ran which
+//! chunk cannot change a bit of the result, so [`estimate_chunked`] on one thread and
+//! [`estimate_parallel`] on many agree exactly.
+
+use mc_core::{Float, UniformSource};
+use rayon::prelude::*;
+
+use crate::{Accumulator, Estimate, EstimateError, Estimator};
+
+fn chunk_accumulator<F, E, S>(
+    make_estimator: &(impl Fn() -> E + Sync),
+    make_source: &(impl Fn(u64) -> S + Sync),
+    samples: u64,
+    chunk_size: u64,
+    chunk: u64,
+) -> Accumulator
+where
+    F: Float,
+    E: Estimator<F>,
+    S: UniformSource<F>,
+{
+    let first = chunk * chunk_size;
+    let count = chunk_size.min(samples - first);
+    let mut estimator = make_estimator();
+    let mut source = make_source(chunk);
+    let mut accumulator = Accumulator::new();
+    estimator.accumulate(&mut source, first, count, &mut accumulator);
+    accumulator
+}
+
+fn check(samples: u64, chunk_size: u64) -> Result<u64, EstimateError> {
+    if samples == 0 {
+        return Err(EstimateError::ZeroCount { what: "samples" });
+    }
+    if chunk_size == 0 {
+        return Err(EstimateError::ZeroCount {
+            what: "samples per chunk",
+        });
+    }
+    Ok(samples.div_ceil(chunk_size))
+}
+
+/// The chunked estimate on the current thread: the reference [`estimate_parallel`] matches.
+pub fn estimate_chunked<F, E, S>(
+    make_estimator: impl Fn() -> E + Sync,
+    make_source: impl Fn(u64) -> S + Sync,
+    samples: u64,
+    chunk_size: u64,
+) -> Result<Estimate, EstimateError>
+where
+    F: Float,
+    E: Estimator<F>,
+    S: UniformSource<F>,
+{
+    let chunks = check(samples, chunk_size)?;
+    let mut total = Accumulator::new();
+    for chunk in 0..chunks {
+        total.merge(&chunk_accumulator(
+            &make_estimator,
+            &make_source,
+            samples,
+            chunk_size,
+            chunk,
+        ));
+    }
+    Ok(total.estimate())
+}
+
+/// The same estimate as [`estimate_chunked`], bit for bit, with chunks spread over rayon's
+/// thread pool.
+///
+/// ```
+/// use mc_estimate::parallel::{estimate_chunked, estimate_parallel};
+/// use mc_estimate::UniformInterval;
+/// use mc_rng::Pcg32;
+/// let make = || UniformInterval::new(0.0f64, 1.0, |x: f64| x.sin()).unwrap();
+/// let source = |chunk| Pcg32::from_seed_and_index(42, chunk);
+/// let parallel = estimate_parallel(make, source, 100_000, 4096).unwrap();
+/// let serial = estimate_chunked(make, source, 100_000, 4096).unwrap();
+/// assert_eq!(parallel, serial);
+/// ```
+pub fn estimate_parallel<F, E, S>(
+    make_estimator: impl Fn() -> E + Sync,
+    make_source: impl Fn(u64) -> S + Sync,
+    samples: u64,
+    chunk_size: u64,
+) -> Result<Estimate, EstimateError>
+where
+    F: Float,
+    E: Estimator<F>,
+    S: UniformSource<F>,
+{
+    let chunks = check(samples, chunk_size)?;
+    let partials: std::vec::Vec<Accumulator> = (0..chunks)
+        .into_par_iter()
+        .map(|chunk| chunk_accumulator(&make_estimator, &make_source, samples, chunk_size, chunk))
+        .collect();
+    let mut total = Accumulator::new();
+    for partial in &partials {
+        total.merge(partial);
+    }
+    Ok(total.estimate())
+}

@@ -1,0 +1,54 @@
+//! Randomized QMC: R independent randomizations, a t-interval over the replicates.
+
+use mc_core::{Float, UniformSource};
+
+use crate::{Accumulator, Estimate, EstimateError, Estimator};
+
+/// Runs `estimator` on `replicates` independent randomizations of a point set
+/// (`make_source(r)` gives replicate r's source, e.g. an Owen scramble with seed r) with
+/// `samples_per_replicate` points each, and treats the R replicate means as i.i.d.:
+/// the value is their mean, the error a Student-t interval on R − 1 degrees of freedom.
+/// This is the error bar that stays honest for QMC, where points within one replicate are
+/// not independent.
+///
+/// ```
+/// use mc_estimate::{replicated, UniformInterval};
+/// use mc_rng::Pcg32;
+/// let mut estimator = UniformInterval::new(0.0f64, 1.0, |x: f64| x).unwrap();
+/// let estimate = replicated(&mut estimator, |r| Pcg32::from_seed_and_index(9, r), 16, 1024).unwrap();
+/// assert_eq!(estimate.degrees_of_freedom, 15);
+/// assert!((estimate.value - 0.5).abs() <= 6.0 * estimate.standard_error());
+/// ```
+pub fn replicated<F, E, S, M>(
+    estimator: &mut E,
+    mut make_source: M,
+    replicates: u64,
+    samples_per_replicate: u64,
+) -> Result<Estimate, EstimateError>
+where
+    F: Float,
+    E: Estimator<F>,
+    S: UniformSource<F>,
+    M: FnMut(u64) -> S,
+{
+    if replicates == 0 {
+        return Err(EstimateError::ZeroCount { what: "replicates" });
+    }
+    if samples_per_replicate == 0 {
+        return Err(EstimateError::ZeroCount {
+            what: "samples per replicate",
+        });
+    }
+    let mut replicate_means = Accumulator::new();
+    let mut non_finite = 0;
+    for replicate in 0..replicates {
+        let mut source = make_source(replicate);
+        let mut inside = Accumulator::new();
+        estimator.accumulate(&mut source, 0, samples_per_replicate, &mut inside);
+        non_finite += inside.non_finite_count();
+        replicate_means.push(inside.mean());
+    }
+    let mut estimate = replicate_means.estimate();
+    estimate.non_finite += non_finite;
+    Ok(estimate)
+}
