@@ -1,0 +1,100 @@
+//! The one error type of the crate.
+
+use core::fmt;
+
+/// Everything a caller can get wrong when building a sampler. Every constructor returns
+/// `Result<_, InversionError>`; no constructor panics or silently repairs its input.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum InversionError {
+    /// The table has no entries.
+    EmptyTable,
+    /// The table has fewer entries than the sampler needs (a piecewise-linear density needs
+    /// two nodes).
+    TooFewEntries {
+        /// The smallest accepted length.
+        minimum: usize,
+        /// The length given.
+        found: usize,
+    },
+    /// An entry is negative, NaN or infinite.
+    InvalidEntry {
+        /// Where it is (row-major for 2D tables).
+        index: usize,
+        /// What it is, widened to f64.
+        value: f64,
+    },
+    /// Every entry is zero (or, for [`crate::Linear`], both end values are zero): there is
+    /// nothing to normalize.
+    AllZero,
+    /// The entries are finite but their sum overflows f64.
+    SumOverflow,
+    /// A size computation (`width × height`, table lengths) overflows `usize`.
+    SizeOverflow,
+    /// A 2D table's length is not `width × height`.
+    LengthMismatch {
+        /// `width × height`.
+        expected: usize,
+        /// The slice's length.
+        found: usize,
+    },
+    /// The domain `[min, max]` has a non-finite end, is inverted or empty (`min ≥ max`),
+    /// its width overflows, or it is so narrow that the density overflows the float type.
+    InvalidDomain {
+        /// The lower end, widened to f64.
+        min: f64,
+        /// The upper end, widened to f64.
+        max: f64,
+    },
+    /// A bin or segment with positive mass is narrower than the float type can resolve over
+    /// this domain (no representable value falls inside it), so `pdf` could never see it.
+    UnrepresentableBin {
+        /// The bin (or segment, or row-major cell) index.
+        index: usize,
+    },
+    /// A scalar parameter (a rate, a radius, an end value) is NaN, infinite or out of range,
+    /// or makes the largest sample overflow.
+    InvalidParameter {
+        /// The parameter's name, as in the constructor's signature (`"rate"`, `"max"`, …).
+        name: &'static str,
+        /// Its value, widened to f64.
+        value: f64,
+    },
+}
+
+impl fmt::Display for InversionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::EmptyTable => f.write_str("the table is empty"),
+            Self::TooFewEntries { minimum, found } => {
+                write!(
+                    f,
+                    "the table has {found} entries, at least {minimum} are needed"
+                )
+            }
+            Self::InvalidEntry { index, value } => write!(
+                f,
+                "table entry {index} is {value}: entries must be finite and non-negative"
+            ),
+            Self::AllZero => f.write_str("every entry is zero: the density cannot be normalized"),
+            Self::SumOverflow => f.write_str("the sum of the entries overflows f64"),
+            Self::SizeOverflow => f.write_str("the table size overflows usize"),
+            Self::LengthMismatch { expected, found } => write!(
+                f,
+                "the table has {found} entries but width × height is {expected}"
+            ),
+            Self::InvalidDomain { min, max } => write!(
+                f,
+                "the domain [{min}, {max}] must be finite with min < max, and wide enough for the density to be finite"
+            ),
+            Self::UnrepresentableBin { index } => write!(
+                f,
+                "bin {index} has positive mass but no representable value inside it"
+            ),
+            Self::InvalidParameter { name, value } => {
+                write!(f, "parameter `{name}` = {value} is out of range")
+            }
+        }
+    }
+}
+
+impl core::error::Error for InversionError {}

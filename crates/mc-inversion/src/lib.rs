@@ -1,0 +1,163 @@
+//! Inverse-CDF samplers: map a canonical uniform `u ∈ [0, 1)` through the inverse of a
+//! normalized CDF, for every distribution a renderer needs from a formula or a table.
+//!
+//! | sampler | support | pdf measure | needs `alloc` |
+//! |---|---|---|---|
+//! | [`Exponential`] (rate λ) | `[0, ∞)` | length | no |
+//! | [`TruncatedExponential`] (rate λ ≥ 0, max) | `[0, max]` | length | no |
+//! | [`Linear`] (a, b) | `[0, 1]` | length | no |
+//! | [`Tent`] (radius) | `[−r, r]` | length | no |
+//! | [`PiecewiseConstant1D`] | `[min, max]` | length | yes |
+//! | [`PiecewiseLinear1D`] | `[min, max]` | length | yes |
+//! | [`PiecewiseConstant2D`] | rectangle | area | yes |
+//! | [`AliasTable`] | `0..n` | counting | yes |
+//!
+//! Every sampler implements [`mc_core::Sampler`] (`sample`, `pdf`, `invert`,
+//! `sample_with_pdf`); the 1D continuous ones add [`ContinuousSampler`] (`cdf`, `support`),
+//! and the discrete ones [`DiscreteSampler`] (index, probability, remaining uniform).
+//! Everything is generic over `F: mc_core::Float` (f32 and f64); tables are accumulated in f64
+//! whatever `F` is. Bad input is a typed [`InversionError`], never a panic or a silent fix-up.
+//!
+//! # Guarantees (tested in f32 and f64)
+//! - For every `u ∈ [0, 1)`, `0` and `F::ONE_MINUS_EPSILON` included, the output is finite and
+//!   inside the support, and its pdf is positive: no zero-probability bin, cell, segment or
+//!   end point is ever returned.
+//! - The continuous 1D samplers are monotone non-decreasing in `u` (stratified and QMC inputs
+//!   rely on it). The one exception is f64 [`Linear`] and [`PiecewiseLinear1D`] on an
+//!   *increasing* segment, whose cancellation-free root can step back by a few f64 ulps
+//!   between adjacent inputs (see the table below; never observed in f32).
+//! - `sample_with_pdf(u).1 == pdf(sample(u))` exactly.
+//! - `invert(sample(u))` is within the bound below of `u`.
+//!
+//! # Measured accuracy
+//! Measured over `u ∈ {0, F::MIN_POSITIVE, 10⁻³⁰, 10⁻¹⁰, ε, 1/3, ½ ± ulp, F::ONE_MINUS_EPSILON, …} ∪ {k/2¹⁶}`
+//! for the cases of
+//! `tests/common/mod.rs` (ordinary to extreme parameters, tables with leading, interior and
+//! trailing zeros, domains away from 0), printed by
+//! `cargo test -p mc-inversion --release --test measure -- --ignored --nocapture`.
+//!
+//! - **sample vs f64**: the largest distance in ulps of the f32 sample from the f64 sampler's
+//!   (same parameters), correctly rounded to f32. For the exponential the figure is over all
+//!   2²⁴ lattice points (`tests/exponential_lattice.rs`).
+//! - **round trip**: the largest `|invert(sample(u)) − u|` in units of `ε + p(x)·ulp(x)`
+//!   (ε = 2⁻²³ or 2⁻⁵²; rounding `x` alone moves `P(x)` by `p(x)·ulp(x)/2`), then in raw ε.
+//!   The tests assert the *stated* bound.
+//! - **steps back**: between adjacent floats `u < u⁺`, over 2²⁴ pairs, the largest
+//!   `sample(u) − sample(u⁺) > 0`, in ulps of the sample.
+//!
+//! | sampler | f32 sample vs f64 | f32 round trip | f64 round trip | stated round-trip bound | steps back f32 / f64 |
+//! |---|---|---|---|---|---|
+//! | [`Exponential`] | ≤ 1 ulp at λ = 1 (every lattice point), ≤ 2 ulps other λ | 0.42 / 0.5 ε | 0.42 / 0.5 ε | 2 | 0 / 0 |
+//! | [`TruncatedExponential`] (λ = 0 … 50) | 0 ulps | 0.30 / 0.5 ε | 0.77 / 1.0 ε | 2 | 0 / 0 |
+//! | [`Linear`] | ≤ 1 ulp | 0.30 / 0.5 ε | 1.06 / 2.0 ε | 2 | 0 / ≤ 4 ulps (increasing densities only) |
+//! | [`Tent`] | ≤ 1 ulp | 0.11 / 0.12 ε | 1.00 / 1.0 ε | 2 | 0 / 0 |
+//! | [`PiecewiseConstant1D`] | ≤ 1 ulp | 0.70 / 3.5 ε | 1.17 / 3.0 ε | 4 | 0 / 0 |
+//! | [`PiecewiseLinear1D`] | ≤ 1 ulp | 0.33 / 0.75 ε | 0.81 / 2.0 ε | 4 | 0 / ≤ 1 ulp (increasing segments only) |
+//! | [`PiecewiseConstant2D`] (5 × 4, zeros) | 0 ulps | 0.5 ε per coordinate | 1.0 ε per coordinate | 8 ε·(1 + Σv) | — |
+//! | [`AliasTable`] (12 weights, 7 zero) | pmf and remaining u: 0 ulps | — | — | `sample(invert(i)) = i` | — |
+//!
+//! The f64 steps back come from the cancellation-free root `t = r(a + b)/(a + √((1 − r)a² + r·b²))`
+//! on an increasing segment (numerator and denominator both grow with `r`); they are below
+//! the resolution of any stratification, and the f32 samplers, computed in f64 and rounded,
+//! showed none. Everything else is monotone operation by operation.
+//!
+//! Sampling a [`PiecewiseConstant1D`] goes through a guide table rather than a binary search:
+//! measured (release, one shared core, f64, `sample` including the pdf-consistency check),
+//! 35 vs 30 ns at 16 bins, 37 vs 65 ns at 256, 40 vs 93 ns at 4096, 54 vs 188 ns at 65 536 and
+//! 172 vs 830 ns at 2²⁰ bins, for 4 bytes per bin.
+//!
+//! # Feature flags
+//! - `std` (default): implies `alloc`.
+//! - `alloc`: the tabulated samplers.
+//! - `rand`: `rand::distr::Distribution` for every sampler (`rng.sample(&exponential)`),
+//!   drawing the uniform as the top 24 (f32) or 53 (f64) random bits.
+//!
+//! ```
+//! use mc_core::Sampler;
+//! use mc_inversion::{DiscreteSampler, Exponential, PiecewiseConstant1D};
+//! let distance = Exponential::<f32>::new(0.5)?.sample(0.25);
+//! assert!(distance > 0.0);
+//! let table = PiecewiseConstant1D::<f64>::new(&[1.0, 2.0, 1.0], -1.0, 1.0)?;
+//! let pick = table.sample_discrete(0.5);
+//! assert_eq!((pick.index, pick.probability), (1, 0.5));
+//! # Ok::<(), mc_inversion::InversionError>(())
+//! ```
+#![no_std]
+#![forbid(unsafe_code)]
+// `!(x >= 0.0)` and friends are deliberate throughout: unlike `x < 0.0` they are true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+#[cfg(feature = "alloc")]
+extern crate alloc;
+#[cfg(feature = "std")]
+extern crate std;
+
+mod analytic;
+mod error;
+mod math;
+
+#[cfg(feature = "alloc")]
+mod alias;
+#[cfg(feature = "alloc")]
+mod piecewise_constant;
+#[cfg(feature = "alloc")]
+mod piecewise_linear;
+#[cfg(feature = "alloc")]
+mod table;
+
+#[cfg(feature = "rand")]
+pub mod distr;
+
+pub use analytic::{Exponential, Linear, Tent, TruncatedExponential};
+pub use error::InversionError;
+
+#[cfg(feature = "alloc")]
+pub use alias::AliasTable;
+#[cfg(feature = "alloc")]
+pub use piecewise_constant::{PiecewiseConstant1D, PiecewiseConstant2D};
+#[cfg(feature = "alloc")]
+pub use piecewise_linear::PiecewiseLinear1D;
+
+use mc_core::{Float, Sampler};
+
+/// A 1D continuous distribution sampled by inversion: a [`Sampler`] from one uniform to one
+/// value, with its CDF and its support.
+///
+/// Contract (beyond [`Sampler`]'s): `sample` is monotone non-decreasing in `u`;
+/// `cdf(x) ∈ [0, 1]` is non-decreasing, 0 below the support and 1 above it; `invert(x)` is
+/// `cdf(x)` clamped below 1; NaN in gives NaN out for `cdf` and `invert` and 0 for `pdf`.
+pub trait ContinuousSampler<F: Float>: Sampler<F, Uniform = F, Point = F> {
+    /// `P(X ≤ x)`.
+    fn cdf(&self, x: F) -> F;
+    /// The closed interval `(lower, upper)` holding every sample (the upper end may be `+∞`).
+    fn support(&self) -> (F, F);
+}
+
+/// The result of a discrete draw.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct DiscreteSample<F> {
+    /// The chosen outcome, in `0..len()`.
+    pub index: usize,
+    /// Its probability, `pmf(index)`, always positive.
+    pub probability: F,
+    /// What is left of the uniform after the choice, rescaled into `[0, 1)` (clamped below
+    /// 1) and independent of the choice, so that one `u` can drive a second decision.
+    pub remaining_u: F,
+}
+
+/// A distribution over the indices `0..len()`.
+///
+/// Contract: `sample_discrete(u).index` never has `pmf = 0`, for every `u ∈ [0, 1)`
+/// (`F::ONE_MINUS_EPSILON` included); its `probability` equals `pmf(index)` exactly.
+pub trait DiscreteSampler<F: Float> {
+    /// Chooses an index with one uniform `u ∈ [0, 1)`.
+    fn sample_discrete(&self, u: F) -> DiscreteSample<F>;
+    /// The probability of `index`; 0 out of range.
+    fn pmf(&self, index: usize) -> F;
+    /// The number of outcomes (at least 1 for every sampler in this crate).
+    fn len(&self) -> usize;
+    /// `len() == 0`; never true for this crate's samplers.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}

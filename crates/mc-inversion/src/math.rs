@@ -1,0 +1,63 @@
+//! f64 math through libm (num-traits), never `std`'s inherent methods, so that results are
+//! identical with and without `std`.
+
+#[inline(always)]
+pub(crate) fn sqrt(x: f64) -> f64 {
+    num_traits::Float::sqrt(x)
+}
+#[inline(always)]
+pub(crate) fn exp(x: f64) -> f64 {
+    num_traits::Float::exp(x)
+}
+#[inline(always)]
+pub(crate) fn exp_m1(x: f64) -> f64 {
+    num_traits::Float::exp_m1(x)
+}
+#[inline(always)]
+pub(crate) fn ln_1p(x: f64) -> f64 {
+    num_traits::Float::ln_1p(x)
+}
+
+/// `min(x, 1 − 2⁻⁵³)`; NaN propagates.
+#[inline(always)]
+pub(crate) fn below_one(x: f64) -> f64 {
+    <f64 as mc_core::Float>::clamp_below_one(x)
+}
+
+/// Clamps to `[lo, hi]`; NaN propagates.
+#[inline(always)]
+pub(crate) fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo {
+        lo
+    } else if x > hi {
+        hi
+    } else {
+        x
+    }
+}
+
+/// The root `t ∈ [0, 1]` of the CDF of the density proportional to `(1 − t)·a + t·b` on
+/// `[0, 1]` at level `r ∈ [0, 1)`, with `a, b ≥ 0`, not both 0.
+///
+/// The quadratic `(b − a)/2·t² + a·t − r·(a + b)/2 = 0` is solved in the cancellation-free
+/// form `t = r(a + b) / (a + √((1 − r)a² + r·b²))`, which needs no case for `a = b` (it gives
+/// `t = r`) and no 0/0: the denominator vanishes only at `a = 0, r = 0`, where `t = 0`.
+#[inline]
+pub(crate) fn invert_linear(r: f64, a: f64, b: f64) -> f64 {
+    let scale = if a > b { a } else { b };
+    let (a, b) = (a / scale, b / scale);
+    let denominator = a + sqrt((1.0 - r) * a * a + r * b * b);
+    if denominator == 0.0 {
+        return 0.0;
+    }
+    clamp(r * (a + b) / denominator, 0.0, 1.0)
+}
+
+/// The CDF at `t ∈ [0, 1]` of the density proportional to `(1 − t)·a + t·b`:
+/// `t·(a(2 − t) + b·t)/(a + b)`.
+#[inline]
+pub(crate) fn linear_cdf(t: f64, a: f64, b: f64) -> f64 {
+    let scale = if a > b { a } else { b };
+    let (a, b) = (a / scale, b / scale);
+    clamp(t * (a * (2.0 - t) + b * t) / (a + b), 0.0, 1.0)
+}

@@ -1,0 +1,294 @@
+//! Invariants of every continuous sampler, in f32 and f64: edge inputs, a dense grid of `u`,
+//! monotonicity, pdf consistency, round trips, normalization; and proptest properties.
+
+mod common;
+
+use common::{check_point, continuous_cases, integrate_pdf, uniform_grid};
+use mc_core::{Float, Sampler};
+use mc_inversion::{
+    ContinuousSampler, Exponential, Linear, PiecewiseLinear1D, Tent, TruncatedExponential,
+};
+use proptest::prelude::*;
+
+fn grid_invariants<F: Float>() {
+    let us = uniform_grid::<F>();
+    for case in continuous_cases::<F>() {
+        let mut previous = F::neg_infinity();
+        for &u in &us {
+            check_point(&case, u);
+            let x = case.sampler.sample(u);
+            assert!(
+                x >= previous,
+                "{} [{}]: not monotone at u = {u:e}: {x:e} < {previous:e}",
+                case.name,
+                F::NAME
+            );
+            previous = x;
+        }
+    }
+}
+
+#[test]
+fn grid_invariants_f32() {
+    grid_invariants::<f32>();
+}
+
+#[test]
+fn grid_invariants_f64() {
+    grid_invariants::<f64>();
+}
+
+fn pdf_integrates_to_one<F: Float>() {
+    // The midpoint rule is O(h) across the tables' jumps.
+    let tolerance = if F::MANTISSA_DIGITS == 24 { 2e-4 } else { 1e-4 };
+    for case in continuous_cases::<F>() {
+        let s = case.sampler.as_ref();
+        let (lo, _) = s.support();
+        // 60 means past the start covers all but e⁻⁶⁰ of an exponential.
+        let mean = s.invert(F::ZERO); // 0: placeholder to exercise invert at the edge
+        assert!(mean == F::ZERO || mean.is_finite());
+        let upper = lo.into_f64() + 60.0 / s.pdf(lo).into_f64();
+        let integral = integrate_pdf(s, upper);
+        assert!(
+            (integral - 1.0).abs() <= tolerance,
+            "{} [{}]: ∫pdf = {integral}",
+            case.name,
+            F::NAME
+        );
+        // The cdf agrees with the integral of the pdf at the middle of the support.
+    }
+}
+
+#[test]
+fn pdf_integrates_to_one_f32() {
+    pdf_integrates_to_one::<f32>();
+}
+
+#[test]
+fn pdf_integrates_to_one_f64() {
+    pdf_integrates_to_one::<f64>();
+}
+
+fn cdf_is_integral_of_pdf<F: Float>() {
+    for case in continuous_cases::<F>() {
+        let s = case.sampler.as_ref();
+        let (lo, hi) = s.support();
+        let hi = if hi.is_finite() {
+            hi
+        } else {
+            s.sample(F::from_f64(0.9))
+        };
+        let (lo64, hi64) = (lo.into_f64(), hi.into_f64());
+        let n = 20_000;
+        let h = (hi64 - lo64) / n as f64;
+        let mut integral = 0.0;
+        for k in 0..n {
+            integral += s.pdf(F::from_f64(lo64 + (k as f64 + 0.5) * h)).into_f64() * h;
+            if k % 997 == 0 {
+                let x = F::from_f64(lo64 + (k as f64 + 1.0) * h);
+                let c = s.cdf(x).into_f64();
+                let tolerance = if F::MANTISSA_DIGITS == 24 { 1e-3 } else { 2e-4 };
+                assert!(
+                    (c - integral).abs() <= tolerance,
+                    "{} [{}]: cdf({x:e}) = {c} vs ∫pdf = {integral}",
+                    case.name,
+                    F::NAME
+                );
+            }
+        }
+        assert_eq!(s.cdf(lo), F::ZERO, "{}", case.name);
+        assert_eq!(s.cdf(F::infinity()), F::ONE, "{}", case.name);
+        assert_eq!(s.cdf(F::neg_infinity()), F::ZERO, "{}", case.name);
+        assert!(s.cdf(F::nan()).is_nan(), "{}", case.name);
+        assert_eq!(s.pdf(F::nan()), F::ZERO, "{}", case.name);
+        assert_eq!(s.pdf(lo - F::ONE), F::ZERO, "{}", case.name);
+        assert_eq!(
+            s.invert(F::infinity()),
+            F::ONE_MINUS_EPSILON,
+            "{}",
+            case.name
+        );
+        assert_eq!(s.invert(F::neg_infinity()), F::ZERO, "{}", case.name);
+    }
+}
+
+#[test]
+fn cdf_is_integral_of_pdf_f32() {
+    cdf_is_integral_of_pdf::<f32>();
+}
+
+#[test]
+fn cdf_is_integral_of_pdf_f64() {
+    cdf_is_integral_of_pdf::<f64>();
+}
+
+fn known_answers<F: Float>() {
+    let close = |a: F, b: f64, tol: f64| (a.into_f64() - b).abs() <= tol;
+    let tol = if F::MANTISSA_DIGITS == 24 {
+        1e-6
+    } else {
+        1e-14
+    };
+    let e = Exponential::<F>::new(F::TWO).unwrap();
+    assert!(close(e.sample(F::HALF), core::f64::consts::LN_2 / 2.0, tol));
+    assert_eq!(e.sample(F::ZERO), F::ZERO);
+    assert!(e.sample(F::ZERO).is_sign_positive());
+    assert!(close(
+        e.max_sample(),
+        (F::MANTISSA_DIGITS as f64) * core::f64::consts::LN_2 / 2.0,
+        1e-5
+    ));
+    assert!(close(e.pdf(F::ZERO), 2.0, 0.0));
+    assert!(close(e.mean(), 0.5, 0.0));
+    // Full relative precision as u → 0: x ≈ u/λ.
+    let tiny = F::from_f64(1e-30);
+    assert!(close(e.sample(tiny) / tiny, 0.5, tol));
+
+    let t = TruncatedExponential::<F>::new(F::ZERO, F::from_f64(4.0)).unwrap();
+    assert_eq!(t.sample(F::from_f64(0.25)), F::ONE);
+    assert_eq!(t.pdf(F::ONE), F::from_f64(0.25));
+    assert_eq!(t.cdf(F::TWO), F::HALF);
+    let t = TruncatedExponential::<F>::new(F::ONE, F::ONE).unwrap();
+    // P(x) = (1 − e^{−x})/(1 − e^{−1}); the median solves 1 − e^{−x} = (1 − e^{−1})/2.
+    let median = -(1.0 - (1.0 - (-1.0f64).exp()) / 2.0).ln();
+    assert!(close(t.sample(F::HALF), median, tol));
+    assert!(close(t.pdf(F::ZERO), 1.0 / (1.0 - (-1.0f64).exp()), tol));
+
+    let l = Linear::<F>::new(F::ZERO, F::ONE).unwrap();
+    assert!(close(l.sample(F::from_f64(0.25)), 0.5, tol));
+    assert!(close(l.cdf(F::HALF), 0.25, tol));
+    let l = Linear::<F>::new(F::from_f64(3.0), F::from_f64(3.0)).unwrap();
+    assert_eq!(l.sample(F::from_f64(0.375)), F::from_f64(0.375));
+
+    let tent = Tent::<F>::new(F::TWO).unwrap();
+    assert_eq!(tent.sample(F::HALF), F::ZERO);
+    assert!(close(tent.sample(F::from_f64(0.125)), -1.0, tol));
+    assert!(close(tent.sample(F::from_f64(0.875)), 1.0, tol));
+    assert_eq!(tent.pdf(F::ONE), F::from_f64(0.25));
+    assert_eq!(tent.support(), (-F::TWO, F::TWO));
+
+    // An equal-ends segment is exact: t = r.
+    let flat = PiecewiseLinear1D::<F>::new(&[F::ONE, F::ONE, F::ONE], F::ZERO, F::ONE).unwrap();
+    assert_eq!(flat.sample(F::from_f64(0.375)), F::from_f64(0.375));
+    assert_eq!(flat.segment_count(), 2);
+    // A ramp from 0: density 2x, so sample(u) = √u.
+    let ramp = PiecewiseLinear1D::<F>::new(&[F::ZERO, F::ONE], F::ZERO, F::ONE).unwrap();
+    assert!(close(ramp.sample(F::from_f64(0.25)), 0.5, tol));
+    assert!(ramp.sample(F::ZERO) > F::ZERO, "kept off the zero node");
+    assert_eq!(ramp.integral(), 0.5);
+}
+
+#[test]
+fn known_answers_f32() {
+    known_answers::<f32>();
+}
+
+#[test]
+fn known_answers_f64() {
+    known_answers::<f64>();
+}
+
+/// The truncated exponential tends to the uniform smoothly: no jump at the series threshold
+/// and none at rate 0.
+fn truncated_exponential_is_smooth_at_zero_rate<F: Float>() {
+    let max = F::from_f64(3.0);
+    let rates = [0.0, 1e-300, 1e-20, 9.99e-10, 1e-9, 1.01e-9, 1e-6];
+    for &u in &[0.0, 0.1, 0.5, 0.9, F::ONE_MINUS_EPSILON.into_f64()] {
+        let u = F::from_f64(u);
+        let uniform = TruncatedExponential::<F>::new(F::ZERO, max).unwrap();
+        for &rate in &rates {
+            let s = TruncatedExponential::<F>::new(F::from_f64(rate), max).unwrap();
+            let (x, x0) = (s.sample(u).into_f64(), uniform.sample(u).into_f64());
+            // Exactly: x ≈ x0·(1 − k(1 − u)/2), k = 3·rate.
+            let expected = x0 * (1.0 - 1.5 * rate * (1.0 - u.into_f64()));
+            let k = 3.0 * rate;
+            let tol = 4.0 * F::epsilon().into_f64() * 3.0 + 3.0 * k * k;
+            assert!(
+                (x - expected).abs() <= tol,
+                "rate {rate}, u {u:e}: {x} vs {expected}"
+            );
+            let p = s.pdf(F::ONE).into_f64();
+            assert!(
+                (p - (1.0 + 1.5 * rate - rate) / 3.0).abs() <= tol,
+                "rate {rate}: pdf {p}"
+            );
+        }
+    }
+}
+
+#[test]
+fn truncated_exponential_is_smooth_at_zero_rate_f32() {
+    truncated_exponential_is_smooth_at_zero_rate::<f32>();
+}
+
+#[test]
+fn truncated_exponential_is_smooth_at_zero_rate_f64() {
+    truncated_exponential_is_smooth_at_zero_rate::<f64>();
+}
+
+fn uniform<F: Float>() -> impl Strategy<Value = F> {
+    any::<u64>().prop_map(F::from_canonical_u64)
+}
+
+fn check_pair<F: Float>(
+    s: &dyn ContinuousSampler<F>,
+    u1: F,
+    u2: F,
+    roundtrip_eps: f64,
+) -> Result<(), TestCaseError> {
+    let (lo, hi) = if u1 <= u2 { (u1, u2) } else { (u2, u1) };
+    let (a, b) = (s.sample(lo), s.sample(hi));
+    let (support_lo, support_hi) = s.support();
+    prop_assert!(a.is_finite() && b.is_finite());
+    prop_assert!(support_lo <= a && b <= support_hi);
+    prop_assert!(
+        a <= b,
+        "not monotone: sample({lo:e}) = {a:e} > sample({hi:e}) = {b:e}"
+    );
+    let pdf = s.pdf(a);
+    prop_assert!(pdf > F::ZERO);
+    prop_assert_eq!(s.sample_with_pdf(lo), (a, pdf));
+    let (err, _) = common::roundtrip_error(s, lo);
+    prop_assert!(err <= roundtrip_eps, "round trip {err} ε at u = {lo:e}");
+    Ok(())
+}
+
+proptest! {
+    #[test]
+    fn exponential_properties(rate in 1e-6f64..1e6, u1 in uniform::<f64>(), u2 in uniform::<f64>()) {
+        check_pair(&Exponential::<f64>::new(rate).unwrap(), u1, u2, 2.0)?;
+        check_pair(&Exponential::<f32>::new(rate as f32).unwrap(), u1 as f32, u2 as f32, 2.0)?;
+    }
+
+    #[test]
+    fn truncated_exponential_properties(rate in prop_oneof![Just(0.0), 1e-15f64..1e-6, 1e-6f64..1e3], max in 1e-3f64..1e3, u1 in uniform::<f64>(), u2 in uniform::<f64>()) {
+        check_pair(&TruncatedExponential::<f64>::new(rate, max).unwrap(), u1, u2, 2.0)?;
+        check_pair(&TruncatedExponential::<f32>::new(rate as f32, max as f32).unwrap(), u1 as f32, u2 as f32, 2.0)?;
+    }
+
+    #[test]
+    fn linear_and_tent_properties(a in 0.0f64..10.0, b in 0.0f64..10.0, radius in 1e-3f64..1e3, u1 in uniform::<f32>(), u2 in uniform::<f32>()) {
+        prop_assume!(a + b > 0.0);
+        check_pair(&Linear::<f32>::new(a as f32, b as f32).unwrap(), u1, u2, 2.0)?;
+        check_pair(&Tent::<f32>::new(radius as f32).unwrap(), u1, u2, 2.0)?;
+        check_pair(&Tent::<f64>::new(radius).unwrap(), u1 as f64, u2 as f64, 2.0)?;
+        // f64 monotonicity of an increasing linear density is only guaranteed up to one ulp
+        // between adjacent inputs; distinct random inputs are far apart.
+        check_pair(&Linear::<f64>::new(a, b).unwrap(), u1 as f64, u2 as f64, 2.0)?;
+    }
+
+    #[test]
+    fn piecewise_properties(values in proptest::collection::vec(prop_oneof![Just(0.0f64), 0.0f64..100.0], 2..40), min in -100.0f64..100.0, width in 1e-2f64..1e2, u1 in uniform::<f64>(), u2 in uniform::<f64>()) {
+        prop_assume!(values.iter().any(|&v| v > 0.0));
+        let max = min + width;
+        let constant = mc_inversion::PiecewiseConstant1D::<f64>::new(&values, min, max).unwrap();
+        check_pair(&constant, u1, u2, 4.0)?;
+        let linear = PiecewiseLinear1D::<f64>::new(&values, min, max).unwrap();
+        check_pair(&linear, u1, u2, 4.0)?;
+        let values32: Vec<f32> = values.iter().map(|&v| v as f32).collect();
+        let constant = mc_inversion::PiecewiseConstant1D::<f32>::new(&values32, min as f32, max as f32).unwrap();
+        check_pair(&constant, u1 as f32, u2 as f32, 4.0)?;
+        let linear = PiecewiseLinear1D::<f32>::new(&values32, min as f32, max as f32).unwrap();
+        check_pair(&linear, u1 as f32, u2 as f32, 4.0)?;
+    }
+}

@@ -1,0 +1,296 @@
+//! Every `InversionError` variant, constructed through the public constructors.
+
+use mc_inversion::{
+    AliasTable, Exponential, InversionError, Linear, PiecewiseConstant1D, PiecewiseConstant2D,
+    PiecewiseLinear1D, Tent, TruncatedExponential,
+};
+
+fn parameter(name: &'static str, value: f64) -> InversionError {
+    InversionError::InvalidParameter { name, value }
+}
+
+fn assert_error<T: core::fmt::Debug>(result: Result<T, InversionError>, expected: InversionError) {
+    let error = result.unwrap_err();
+    // NaN values compare by their Display.
+    assert_eq!(format!("{error}"), format!("{expected}"));
+    assert_eq!(
+        core::mem::discriminant(&error),
+        core::mem::discriminant(&expected)
+    );
+    let dynamic: &dyn core::error::Error = &error;
+    assert!(!dynamic.to_string().is_empty());
+}
+
+#[test]
+fn empty_table() {
+    assert_eq!(
+        PiecewiseConstant1D::<f32>::new(&[], 0.0, 1.0),
+        Err(InversionError::EmptyTable)
+    );
+    assert_eq!(
+        PiecewiseLinear1D::<f64>::new(&[], 0.0, 1.0),
+        Err(InversionError::EmptyTable)
+    );
+    assert_eq!(AliasTable::<f32>::new(&[]), Err(InversionError::EmptyTable));
+    assert_eq!(
+        PiecewiseConstant2D::<f64>::new(&[], 0, 3, [0.0; 2], [1.0; 2]),
+        Err(InversionError::EmptyTable)
+    );
+    assert_eq!(
+        PiecewiseConstant2D::<f64>::new(&[], 3, 0, [0.0; 2], [1.0; 2]),
+        Err(InversionError::EmptyTable)
+    );
+}
+
+#[test]
+fn too_few_entries() {
+    assert_eq!(
+        PiecewiseLinear1D::<f32>::new(&[1.0], 0.0, 1.0),
+        Err(InversionError::TooFewEntries {
+            minimum: 2,
+            found: 1
+        })
+    );
+}
+
+#[test]
+fn invalid_entry_names_its_index() {
+    assert_eq!(
+        PiecewiseConstant1D::<f64>::new(&[1.0, 2.0, -0.5], 0.0, 1.0),
+        Err(InversionError::InvalidEntry {
+            index: 2,
+            value: -0.5
+        })
+    );
+    assert_error(
+        AliasTable::<f32>::new(&[1.0, f32::NAN]),
+        InversionError::InvalidEntry {
+            index: 1,
+            value: f64::NAN,
+        },
+    );
+    assert_eq!(
+        PiecewiseLinear1D::<f64>::new(&[f64::INFINITY, 1.0], 0.0, 1.0),
+        Err(InversionError::InvalidEntry {
+            index: 0,
+            value: f64::INFINITY
+        })
+    );
+    // Row-major in 2D: row 1, column 2 of a 3-wide table.
+    assert_eq!(
+        PiecewiseConstant2D::<f32>::new(
+            &[1.0, 1.0, 1.0, 1.0, 1.0, f32::NEG_INFINITY],
+            3,
+            2,
+            [0.0; 2],
+            [1.0; 2]
+        ),
+        Err(InversionError::InvalidEntry {
+            index: 5,
+            value: f64::NEG_INFINITY
+        })
+    );
+    // -0.0 is a zero, not a negative entry.
+    assert!(AliasTable::<f64>::new(&[-0.0, 1.0]).is_ok());
+}
+
+#[test]
+fn all_zero() {
+    assert_eq!(
+        PiecewiseConstant1D::<f32>::new(&[0.0, 0.0], 0.0, 1.0),
+        Err(InversionError::AllZero)
+    );
+    assert_eq!(
+        PiecewiseLinear1D::<f64>::new(&[0.0, -0.0], 0.0, 1.0),
+        Err(InversionError::AllZero)
+    );
+    assert_eq!(AliasTable::<f64>::new(&[0.0]), Err(InversionError::AllZero));
+    assert_eq!(
+        PiecewiseConstant2D::<f32>::new(&[0.0; 4], 2, 2, [0.0; 2], [1.0; 2]),
+        Err(InversionError::AllZero)
+    );
+    assert_eq!(Linear::<f32>::new(0.0, 0.0), Err(InversionError::AllZero));
+}
+
+#[test]
+fn sum_overflow() {
+    let huge = [f64::MAX, f64::MAX];
+    assert_eq!(
+        PiecewiseConstant1D::<f64>::new(&huge, 0.0, 1.0),
+        Err(InversionError::SumOverflow)
+    );
+    assert_eq!(
+        PiecewiseLinear1D::<f64>::new(&huge, 0.0, 1.0),
+        Err(InversionError::SumOverflow)
+    );
+    assert_eq!(
+        AliasTable::<f64>::new(&huge),
+        Err(InversionError::SumOverflow)
+    );
+    assert_eq!(
+        PiecewiseConstant2D::<f64>::new(&huge, 2, 1, [0.0; 2], [1.0; 2]),
+        Err(InversionError::SumOverflow)
+    );
+}
+
+#[test]
+fn size_overflow() {
+    assert_eq!(
+        PiecewiseConstant2D::<f32>::new(&[1.0], usize::MAX, 2, [0.0; 2], [1.0; 2]),
+        Err(InversionError::SizeOverflow)
+    );
+}
+
+#[test]
+fn length_mismatch() {
+    assert_eq!(
+        PiecewiseConstant2D::<f64>::new(&[1.0; 3], 2, 2, [0.0; 2], [1.0; 2]),
+        Err(InversionError::LengthMismatch {
+            expected: 4,
+            found: 3
+        })
+    );
+}
+
+#[test]
+fn invalid_domain() {
+    let domain = |min: f64, max: f64| InversionError::InvalidDomain { min, max };
+    assert_eq!(
+        PiecewiseConstant1D::<f64>::new(&[1.0], 1.0, 1.0),
+        Err(domain(1.0, 1.0))
+    );
+    assert_eq!(
+        PiecewiseConstant1D::<f64>::new(&[1.0], 2.0, 1.0),
+        Err(domain(2.0, 1.0))
+    );
+    assert_eq!(
+        PiecewiseLinear1D::<f32>::new(&[1.0, 1.0], 0.0, f32::INFINITY),
+        Err(domain(0.0, f64::INFINITY))
+    );
+    assert_error(
+        PiecewiseConstant1D::<f32>::new(&[1.0], f32::NAN, 1.0),
+        domain(f64::NAN, 1.0),
+    );
+    // The width overflows f64.
+    assert_eq!(
+        PiecewiseConstant1D::<f64>::new(&[1.0], -f64::MAX, f64::MAX),
+        Err(domain(-f64::MAX, f64::MAX))
+    );
+    // So narrow that the f32 density overflows.
+    let narrow = 1e-39f32;
+    assert_eq!(
+        PiecewiseConstant1D::<f32>::new(&[1.0], 0.0, narrow),
+        Err(domain(0.0, narrow as f64))
+    );
+    assert_eq!(
+        PiecewiseConstant2D::<f64>::new(&[1.0], 1, 1, [0.0, 0.0], [1.0, -1.0]),
+        Err(domain(0.0, -1.0))
+    );
+}
+
+#[test]
+fn unrepresentable_bin() {
+    // 1000 bins over [1000, 1000.001]: f32's spacing there is 6.1e-5, a bin is 1e-6 wide.
+    let error = PiecewiseConstant1D::<f32>::new(&[1.0; 1000], 1000.0, 1000.001).unwrap_err();
+    assert!(
+        matches!(error, InversionError::UnrepresentableBin { .. }),
+        "{error:?}"
+    );
+    // The same table is fine in f64.
+    assert!(PiecewiseConstant1D::<f64>::new(&[1.0; 1000], 1000.0, 1000.001).is_ok());
+    // A probability that rounds to 0 in f32.
+    assert_eq!(
+        AliasTable::<f32>::new(&[1e30, 1e-30]),
+        Err(InversionError::UnrepresentableBin { index: 1 })
+    );
+    let error = PiecewiseLinear1D::<f32>::new(&[1.0; 1001], 1000.0, 1000.001).unwrap_err();
+    assert!(
+        matches!(error, InversionError::UnrepresentableBin { .. }),
+        "{error:?}"
+    );
+}
+
+#[test]
+fn invalid_parameter_names_the_parameter() {
+    assert_eq!(Exponential::<f32>::new(0.0), Err(parameter("rate", 0.0)));
+    assert_eq!(Exponential::<f64>::new(-1.0), Err(parameter("rate", -1.0)));
+    assert_eq!(
+        Exponential::<f64>::new(f64::INFINITY),
+        Err(parameter("rate", f64::INFINITY))
+    );
+    assert_error(
+        Exponential::<f32>::new(f32::NAN),
+        parameter("rate", f64::NAN),
+    );
+    // So small that ln(2²⁴)/λ overflows f32.
+    assert_eq!(
+        Exponential::<f32>::new(1e-38),
+        Err(parameter("rate", 1e-38f32 as f64))
+    );
+    assert_eq!(
+        TruncatedExponential::<f64>::new(-1.0, 1.0),
+        Err(parameter("rate", -1.0))
+    );
+    assert_eq!(
+        TruncatedExponential::<f64>::new(f64::INFINITY, 1.0),
+        Err(parameter("rate", f64::INFINITY))
+    );
+    assert_eq!(
+        TruncatedExponential::<f32>::new(1.0, 0.0),
+        Err(parameter("max", 0.0))
+    );
+    assert_error(
+        TruncatedExponential::<f64>::new(1.0, f64::NAN),
+        parameter("max", f64::NAN),
+    );
+    assert_eq!(Linear::<f64>::new(-1.0, 1.0), Err(parameter("a", -1.0)));
+    assert_eq!(
+        Linear::<f32>::new(1.0, f32::INFINITY),
+        Err(parameter("b", f64::INFINITY))
+    );
+    assert_eq!(Tent::<f64>::new(0.0), Err(parameter("radius", 0.0)));
+    assert_eq!(Tent::<f32>::new(-2.0), Err(parameter("radius", -2.0)));
+    // The tent's peak 1/r overflows f32.
+    assert_eq!(
+        Tent::<f32>::new(1e-39),
+        Err(parameter("radius", 1e-39f32 as f64))
+    );
+}
+
+#[test]
+fn every_variant_displays() {
+    let all = [
+        InversionError::EmptyTable,
+        InversionError::TooFewEntries {
+            minimum: 2,
+            found: 1,
+        },
+        InversionError::InvalidEntry {
+            index: 3,
+            value: -1.0,
+        },
+        InversionError::AllZero,
+        InversionError::SumOverflow,
+        InversionError::SizeOverflow,
+        InversionError::LengthMismatch {
+            expected: 4,
+            found: 3,
+        },
+        InversionError::InvalidDomain { min: 1.0, max: 0.0 },
+        InversionError::UnrepresentableBin { index: 7 },
+        InversionError::InvalidParameter {
+            name: "rate",
+            value: 0.0,
+        },
+    ];
+    for error in all {
+        let text = error.to_string();
+        assert!(!text.is_empty());
+        match error {
+            InversionError::InvalidEntry { .. } => assert!(text.contains('3')),
+            InversionError::UnrepresentableBin { .. } => assert!(text.contains('7')),
+            InversionError::InvalidParameter { .. } => assert!(text.contains("rate")),
+            _ => {}
+        }
+    }
+}

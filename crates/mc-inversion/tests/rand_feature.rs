@@ -1,0 +1,66 @@
+//! `rand::distr::Distribution` (feature `rand`):
+//! `cargo test -p mc-inversion --features rand --test rand_feature`.
+#![cfg(feature = "rand")]
+
+use mc_core::Sampler;
+use mc_inversion::{AliasTable, Exponential, PiecewiseConstant2D, Tent};
+use rand::RngExt;
+use rand::SeedableRng;
+
+#[test]
+fn rng_sample_draws_through_the_inverse_cdf() {
+    let mut rng = rand_pcg::Pcg32::seed_from_u64(7);
+    let exponential = Exponential::<f64>::new(2.0).unwrap();
+    let n = 100_000;
+    let mean: f64 = (0..n).map(|_| rng.sample(exponential)).sum::<f64>() / n as f64;
+    // σ/√n = 0.5/316: a 6σ band.
+    assert!(
+        (mean - 0.5).abs() <= 6.0 * 0.5 / (n as f64).sqrt(),
+        "mean {mean}"
+    );
+
+    let tent = Tent::<f32>::new(1.0).unwrap();
+    for _ in 0..1000 {
+        let x: f32 = rng.sample(tent);
+        assert!(x > -1.0 && x < 1.0);
+    }
+    let alias = AliasTable::<f32>::new(&[0.0, 1.0, 0.0, 3.0]).unwrap();
+    let mut counts = [0usize; 4];
+    for _ in 0..n {
+        counts[rng.sample(&alias)] += 1;
+    }
+    assert_eq!(counts[0] + counts[2], 0);
+    assert!((counts[3] as f64 / n as f64 - 0.75).abs() <= 0.01);
+    let map =
+        PiecewiseConstant2D::<f64>::new(&[1.0, 0.0, 0.0, 1.0], 2, 2, [0.0; 2], [1.0; 2]).unwrap();
+    for _ in 0..1000 {
+        let p: mc_core::glam::DVec2 = rng.sample(&map);
+        assert!(map.pdf(p) > 0.0);
+    }
+}
+
+#[test]
+fn canonical_uniform_uses_the_top_bits() {
+    struct Constant(u64);
+    impl rand::TryRng for Constant {
+        type Error = core::convert::Infallible;
+        fn try_next_u32(&mut self) -> Result<u32, Self::Error> {
+            Ok((self.0 >> 32) as u32)
+        }
+        fn try_next_u64(&mut self) -> Result<u64, Self::Error> {
+            Ok(self.0)
+        }
+        fn try_fill_bytes(&mut self, _: &mut [u8]) -> Result<(), Self::Error> {
+            Ok(())
+        }
+    }
+    let top: f32 = mc_inversion::distr::canonical(&mut Constant(u64::MAX));
+    assert_eq!(top, <f32 as mc_core::Float>::ONE_MINUS_EPSILON);
+    let top: f64 = mc_inversion::distr::canonical(&mut Constant(u64::MAX));
+    assert_eq!(top, <f64 as mc_core::Float>::ONE_MINUS_EPSILON);
+    let exponential = Exponential::<f32>::new(1.0).unwrap();
+    assert_eq!(
+        rand::RngExt::sample(&mut Constant(u64::MAX), exponential),
+        exponential.max_sample()
+    );
+}
