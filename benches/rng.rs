@@ -1,5 +1,5 @@
 //! Pcg32 uniforms against `rand_pcg::Pcg32` with `rand::distr::StandardUniform`, same profile.
-//! Run: `cargo bench --bench rng`. Report the ratio ours/peer of time per sample.
+//! Run: `cargo bench -p montecarlo-benches --bench rng`. Report the ratio ours/peer of time per sample.
 
 use std::hint::black_box;
 

@@ -5,13 +5,26 @@
 #[cfg(feature = "std")]
 extern crate std;
 
-/// The numeric layer: [`core::Float`], constants, safe math, ulp distances.
+/// The numeric layer: [`Float`], constants, safe math, ulp distances, the [`Sampler`] and
+/// [`UniformSource`] interfaces.
 pub use mc_core as core;
 
 /// PCG32 streams and exact uniform floats (feature `rng`).
 #[cfg(feature = "rng")]
 pub use mc_rng as rng;
 
-pub use mc_core::Float;
+/// Inverse-CDF samplers: exponential, linear, tent, tabulated 1D/2D, alias (feature `inversion`).
+#[cfg(feature = "inversion")]
+pub use mc_inversion as inversion;
+
+/// Hemisphere, sphere, cone and disk warps with their pdfs and inverses (feature `hemisphere`).
+#[cfg(feature = "hemisphere")]
+pub use mc_hemisphere as hemisphere;
+
+/// Estimators with error bars, adaptive stopping and parallel runs (feature `estimate`).
+#[cfg(feature = "estimate")]
+pub use mc_estimate as estimate;
+
+pub use mc_core::{Float, Sampler, UniformSource};
 #[cfg(feature = "rng")]
 pub use mc_rng::Pcg32;

@@ -1,0 +1,49 @@
+//! `mc_estimate::Accumulator` (streaming mean and variance: blocked shifted sums folded by
+//! Chan's formula) against a plain f64 sum over the same values, the floor any estimator pays.
+//! f32 values are widened to f64 on both sides, as the estimators do.
+//!
+//! Run: `cargo bench -p montecarlo-benches --bench accumulator`. Report ours/peer per value.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use montecarlo::estimate::Accumulator;
+use montecarlo::rng::Pcg32;
+
+const VALUES: usize = 4096;
+
+macro_rules! accumulate_for {
+    ($group:expr, $f:ty) => {{
+        let mut rng = Pcg32::new(42, 54);
+        let values: Vec<$f> = (0..VALUES).map(|_| rng.uniform::<$f>()).collect();
+        $group.bench_function(concat!("accumulator_push_", stringify!($f)), |b| {
+            b.iter(|| {
+                let mut accumulator = Accumulator::new();
+                for &x in black_box(&values) {
+                    accumulator.push(f64::from(x));
+                }
+                black_box((accumulator.mean(), accumulator.sample_variance()))
+            })
+        });
+        $group.bench_function(concat!("plain_sum_", stringify!($f)), |b| {
+            b.iter(|| {
+                let mut sum = 0.0f64;
+                for &x in black_box(&values) {
+                    sum += f64::from(x);
+                }
+                black_box(sum / VALUES as f64)
+            })
+        });
+    }};
+}
+
+fn accumulate(c: &mut Criterion) {
+    let mut group = c.benchmark_group("accumulator");
+    group.throughput(Throughput::Elements(VALUES as u64));
+    accumulate_for!(group, f32);
+    accumulate_for!(group, f64);
+    group.finish();
+}
+
+criterion_group!(benches, accumulate);
+criterion_main!(benches);
