@@ -224,14 +224,20 @@ mod tests {
         // Every top-24-bit value maps to k·2⁻²⁴ exactly.
         for k in (0u32..1 << 24).step_by(4093) {
             let bits = (k << 8) | 0xff;
-            assert_eq!(f32::from_canonical_u32(bits) as f64, k as f64 / (1u64 << 24) as f64);
+            assert_eq!(
+                f32::from_canonical_u32(bits) as f64,
+                k as f64 / (1u64 << 24) as f64
+            );
         }
     }
 
     #[test]
     fn ordered_bits_are_monotone_and_merge_signed_zeros() {
         assert_eq!(0.0f32.to_ordered_i64(), (-0.0f32).to_ordered_i64());
-        assert_eq!(1.0f64.next_up().to_ordered_i64() - 1.0f64.to_ordered_i64(), 1);
+        assert_eq!(
+            1.0f64.next_up().to_ordered_i64() - 1.0f64.to_ordered_i64(),
+            1
+        );
         assert_eq!(
             f32::MIN_POSITIVE.to_ordered_i64() + (-f32::MIN_POSITIVE).to_ordered_i64(),
             0

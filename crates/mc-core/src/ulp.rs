@@ -52,7 +52,10 @@ mod tests {
         let tiny = f32::from_bits(1);
         assert_eq!(ulp_distance(-tiny, tiny), 2);
         assert_eq!(ulp_distance(f32::MAX, f32::INFINITY), 1);
-        assert_eq!(ulp_distance(f64::NEG_INFINITY, f64::INFINITY), 2 * 0x7ff0_0000_0000_0000);
+        assert_eq!(
+            ulp_distance(f64::NEG_INFINITY, f64::INFINITY),
+            2 * 0x7ff0_0000_0000_0000
+        );
     }
 
     #[test]

@@ -114,7 +114,10 @@ fn derived_generators_are_distinct_and_reproducible() {
         Pcg32::from_seed_and_index(u64::MAX, u64::MAX),
         Pcg32::from_seed_and_index(u64::MAX, u64::MAX)
     );
-    assert_ne!(Pcg32::from_seed_and_index(1, 0), Pcg32::from_seed_and_index(0, 1));
+    assert_ne!(
+        Pcg32::from_seed_and_index(1, 0),
+        Pcg32::from_seed_and_index(0, 1)
+    );
 }
 
 /// Neighbouring pixel generators must not be correlated: the correlation of their first
@@ -178,8 +181,16 @@ fn check_moments<F: Float>(seed: u64) {
     }
     let mean = sum / n as f64;
     let variance = sum_sq / n as f64 - mean * mean;
-    assert!((mean - 0.5).abs() <= 6.0 * 2.89e-4, "{} mean {mean}", F::NAME);
-    assert!((variance - 1.0 / 12.0).abs() <= 6.0 * 7.45e-5, "{} variance {variance}", F::NAME);
+    assert!(
+        (mean - 0.5).abs() <= 6.0 * 2.89e-4,
+        "{} mean {mean}",
+        F::NAME
+    );
+    assert!(
+        (variance - 1.0 / 12.0).abs() <= 6.0 * 7.45e-5,
+        "{} variance {variance}",
+        F::NAME
+    );
 }
 
 #[test]
