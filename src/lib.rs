@@ -13,6 +13,10 @@ pub use mc_core as core;
 #[cfg(feature = "rng")]
 pub use mc_rng as rng;
 
+/// Quasi-random point sets behind one interface (feature `qmc`).
+#[cfg(feature = "qmc")]
+pub use mc_qmc as qmc;
+
 /// Inverse-CDF samplers: exponential, linear, tent, tabulated 1D/2D, alias (feature `inversion`).
 #[cfg(feature = "inversion")]
 pub use mc_inversion as inversion;

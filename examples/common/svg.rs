@@ -1,4 +1,5 @@
 //! A few lines of SVG for the examples' plots: axes, polylines, bars, points, a legend.
+#![allow(dead_code)] // Each example uses a different part of this module.
 
 use std::fmt::Write;
 
