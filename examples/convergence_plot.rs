@@ -168,7 +168,8 @@ fn main() -> std::io::Result<()> {
         2.0 * width,
         2.0 * height
     );
-    svg::write_file("docs/convergence.svg", &document)?;
-    println!("wrote docs/convergence.svg");
+    let path = svg::output_path("convergence.svg");
+    svg::write_file(&path, &document)?;
+    println!("wrote {path}");
     Ok(())
 }

@@ -8,9 +8,12 @@
 //! 4. multiple importance sampling of light and cosine, power heuristic.
 //!
 //! The exact irradiance is known, E = π L sin²α cos θ_c with sin α = r/d, so every panel's RMSE
-//! is printed against it. Writes `docs/direct_lighting.png` (or the path given after `--out`).
+//! is printed against it. Writes `docs/direct_lighting.png`.
 //!
 //! Run: `cargo run --release --example direct_lighting` (`-- --quick` renders a smaller image).
+
+#[path = "common/svg.rs"]
+mod svg;
 
 use glam::DVec3;
 use montecarlo::Pcg32;
@@ -43,13 +46,8 @@ fn exact_irradiance(point: DVec3) -> f64 {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let quick = args.iter().any(|a| a == "--quick");
-    let out = args
-        .iter()
-        .position(|a| a == "--out")
-        .and_then(|i| args.get(i + 1).cloned())
-        .unwrap_or_else(|| "docs/direct_lighting.png".to_string());
+    let quick = std::env::args().any(|a| a == "--quick");
+    let out = svg::output_path("direct_lighting.png");
     let size: u32 = if quick { 48 } else { 192 };
     let samples_per_pixel = 16u64;
     let names = [

@@ -59,8 +59,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     plot.axes("x", "density", 4);
     plot.legend(0, &format!("histogram of {samples} samples"), "#9ecae1");
     plot.legend(1, "pdf λe^(−λx), λ = 1.5", "#d62728");
-    svg::write_file("docs/inversion_exponential.svg", &plot.finish())?;
-    println!("wrote docs/inversion_exponential.svg");
+    let exponential_path = svg::output_path("inversion_exponential.svg");
+    svg::write_file(&exponential_path, &plot.finish())?;
+    println!("wrote {exponential_path}");
 
     // 2. A 2D table: an environment map with a sky gradient and a sun.
     let (width, height) = (64usize, 32usize);
@@ -108,14 +109,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             rgb[3 * (y * image_width + x)..][..3].copy_from_slice(&[220, 30, 30]);
         }
     }
-    let file = std::io::BufWriter::new(std::fs::File::create("docs/inversion_table_2d.png")?);
+    let table_path = svg::output_path("inversion_table_2d.png");
+    let file = std::io::BufWriter::new(std::fs::File::create(&table_path)?);
     let mut encoder = png::Encoder::new(file, image_width as u32, image_height as u32);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
     encoder.set_compression(png::Compression::High);
     encoder.write_header()?.write_image_data(&rgb)?;
-    println!(
-        "2D table: {near_sun} of {points} samples within 0.1 of the sun; wrote docs/inversion_table_2d.png"
-    );
+    println!("2D table: {near_sun} of {points} samples within 0.1 of the sun; wrote {table_path}");
     Ok(())
 }

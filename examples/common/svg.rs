@@ -142,3 +142,10 @@ pub fn write_file(path: &str, contents: &str) -> std::io::Result<()> {
     }
     std::fs::write(path, contents)
 }
+
+/// Where the examples write their pictures: `docs/` by default, or the folder named by the
+/// `MONTECARLO_DOCS_DIR` environment variable (CI points it into `target/`).
+pub fn output_path(file_name: &str) -> String {
+    let folder = std::env::var("MONTECARLO_DOCS_DIR").unwrap_or_else(|_| "docs".to_string());
+    format!("{folder}/{file_name}")
+}
