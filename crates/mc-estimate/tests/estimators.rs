@@ -522,3 +522,34 @@ fn parallel_is_bit_identical_to_chunked_for_any_thread_count() {
         assert_eq!(result, serial, "{threads} threads");
     }
 }
+
+/// Randomized QMC over Owen-scrambled Sobol: the t-interval over 16 scrambles covers the truth,
+/// and its error is far below plain MC's at equal N on a smooth 3-D integrand.
+#[test]
+fn rqmc_with_owen_sobol_and_latin_hypercube_sources() {
+    use mc_qmc::{LatinHypercube, Sequence, Sobol, SobolScramble};
+    let integrand = |p: &[f64; 3]| (p[0] + p[1] * p[2]).exp();
+    // ∫ e^x dx · ∫∫ e^{yz} dy dz = (e − 1)·1.3179021514544038.
+    let truth = (1f64.exp() - 1.0) * 1.317_902_151_454_403_8;
+    let mut estimator = UniformBox::new([0.0; 3], [1.0; 3], integrand).unwrap();
+    let sobol = replicated(
+        &mut estimator,
+        |r| Sequence::new(Sobol::new(SobolScramble::Owen, r)),
+        16,
+        4096,
+    )
+    .unwrap();
+    let plain = replicated(&mut estimator, |r| Pcg32::from_seed_and_index(4, r), 16, 4096).unwrap();
+    assert!(within_5_sigma(&sobol, truth), "{sobol:?}");
+    assert!(within_5_sigma(&plain, truth), "{plain:?}");
+    assert!(sobol.standard_error() < plain.standard_error() / 20.0, "{sobol:?} vs {plain:?}");
+    let latin = replicated(
+        &mut estimator,
+        |r| Sequence::new(LatinHypercube::new(4096, r).unwrap()),
+        16,
+        4096,
+    )
+    .unwrap();
+    assert!(within_5_sigma(&latin, truth), "{latin:?}");
+    assert!(latin.standard_error() < plain.standard_error(), "{latin:?} vs {plain:?}");
+}

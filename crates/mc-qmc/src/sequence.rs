@@ -1,0 +1,128 @@
+//! The sequential view of a point set: [`mc_core::UniformSource`].
+
+use mc_core::{Float, UniformSource};
+
+use crate::hash::hash3;
+use crate::{PointSet, QmcError};
+
+/// Walks the dimensions of one sample of a [`PointSet`] at a time: the
+/// [`mc_core::UniformSource`] the estimators consume.
+///
+/// `start_sample(i)` selects point `i` and resets the dimension to 0; each `next_1d` returns
+/// `point_set.sample(i, dimension)` and moves to the next dimension; `next_2d` takes two.
+///
+/// **Out of range.** [`UniformSource::next_1d`] cannot return an error. When the point set
+/// reports one (index or dimension beyond its limits), the first such error is kept and is
+/// returned by [`Sequence::error`], and the value returned instead is an independent uniform
+/// hashed from (index, dimension), so that the estimate stays unbiased though it loses its
+/// QMC convergence. Callers that want to fail fast use [`Sequence::try_next_1d`], or check
+/// [`Sequence::error`] at the end.
+///
+/// ```
+/// use mc_core::UniformSource;
+/// use mc_qmc::{QmcError, Sequence, Sobol, SobolScramble};
+/// let mut source = Sequence::new(Sobol::new(SobolScramble::None, 0));
+/// source.start_sample(3);
+/// let x: [f64; 2] = source.next_2d();
+/// assert_eq!(x, [0.75, 0.25]);
+/// source.start_sample(1 << 32);
+/// assert_eq!(
+///     source.try_next_1d::<f64>(),
+///     Err(QmcError::IndexOutOfRange { index: 1 << 32, limit: 1 << 32 })
+/// );
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sequence<P> {
+    point_set: P,
+    index: u64,
+    dimension: u32,
+    error: Option<QmcError>,
+}
+
+impl<P> Sequence<P> {
+    /// Starts at sample 0, dimension 0.
+    #[inline]
+    pub const fn new(point_set: P) -> Self {
+        Self {
+            point_set,
+            index: 0,
+            dimension: 0,
+            error: None,
+        }
+    }
+
+    /// The wrapped point set.
+    #[inline]
+    pub const fn point_set(&self) -> &P {
+        &self.point_set
+    }
+
+    /// The current sample index.
+    #[inline]
+    pub const fn index(&self) -> u64 {
+        self.index
+    }
+
+    /// The dimension the next `next_1d` returns.
+    #[inline]
+    pub const fn dimension(&self) -> u32 {
+        self.dimension
+    }
+
+    /// The first error met by `next_1d`/`next_2d` since construction or the last
+    /// [`Sequence::clear_error`]; `None` if every value came from the point set.
+    #[inline]
+    pub const fn error(&self) -> Option<QmcError> {
+        self.error
+    }
+
+    /// Forgets the recorded error.
+    #[inline]
+    pub fn clear_error(&mut self) {
+        self.error = None;
+    }
+
+    /// Begins sample `index` at dimension 0 (the same as [`UniformSource::start_sample`],
+    /// callable without naming the float type).
+    #[inline]
+    pub fn start_sample(&mut self, index: u64) {
+        self.index = index;
+        self.dimension = 0;
+    }
+
+    /// Moves to dimension `dimension` of the current sample.
+    #[inline]
+    pub fn skip_to_dimension(&mut self, dimension: u32) {
+        self.dimension = dimension;
+    }
+
+    /// The next dimension, or the point set's error (the dimension still advances).
+    #[inline]
+    pub fn try_next_1d<F: Float>(&mut self) -> Result<F, QmcError>
+    where
+        P: PointSet<F>,
+    {
+        let dimension = self.dimension;
+        self.dimension = self.dimension.wrapping_add(1);
+        self.point_set.sample(self.index, dimension)
+    }
+}
+
+impl<F: Float, P: PointSet<F>> UniformSource<F> for Sequence<P> {
+    #[inline]
+    fn start_sample(&mut self, index: u64) {
+        Sequence::start_sample(self, index);
+    }
+
+    #[inline]
+    fn next_1d(&mut self) -> F {
+        let dimension = self.dimension;
+        match self.try_next_1d() {
+            Ok(x) => x,
+            Err(error) => {
+                self.error.get_or_insert(error);
+                F::from_canonical_u64(hash3(0xfa11_bac4, self.index, dimension as u64))
+            }
+        }
+    }
+}
