@@ -539,10 +539,19 @@ fn rqmc_with_owen_sobol_and_latin_hypercube_sources() {
         4096,
     )
     .unwrap();
-    let plain = replicated(&mut estimator, |r| Pcg32::from_seed_and_index(4, r), 16, 4096).unwrap();
+    let plain = replicated(
+        &mut estimator,
+        |r| Pcg32::from_seed_and_index(4, r),
+        16,
+        4096,
+    )
+    .unwrap();
     assert!(within_5_sigma(&sobol, truth), "{sobol:?}");
     assert!(within_5_sigma(&plain, truth), "{plain:?}");
-    assert!(sobol.standard_error() < plain.standard_error() / 20.0, "{sobol:?} vs {plain:?}");
+    assert!(
+        sobol.standard_error() < plain.standard_error() / 20.0,
+        "{sobol:?} vs {plain:?}"
+    );
     let latin = replicated(
         &mut estimator,
         |r| Sequence::new(LatinHypercube::new(4096, r).unwrap()),
@@ -551,5 +560,42 @@ fn rqmc_with_owen_sobol_and_latin_hypercube_sources() {
     )
     .unwrap();
     assert!(within_5_sigma(&latin, truth), "{latin:?}");
-    assert!(latin.standard_error() < plain.standard_error(), "{latin:?} vs {plain:?}");
+    assert!(
+        latin.standard_error() < plain.standard_error(),
+        "{latin:?} vs {plain:?}"
+    );
+}
+
+/// Importance sampling with mc-inversion samplers: ∫₀^∞ x²e^(−x) dx = 2 by Exponential(1),
+/// where f/p = x², and a tabulated density matched to a step integrand, where f/p is constant.
+fn importance_with_inversion<F: Float>() {
+    use mc_inversion::{Exponential, PiecewiseConstant1D};
+    let exponential = Exponential::<F>::new(F::ONE).unwrap();
+    let mut estimator = ImportanceSampled::new(exponential, |x: F| x * x * (-x).exp());
+    let estimate = estimator.estimate(&mut Pcg32::new(6, 1), 200_000);
+    assert!(within_5_sigma(&estimate, 2.0), "{} {estimate:?}", F::NAME);
+    assert_eq!(estimator.support_misses(), 0);
+
+    let weights = [F::ONE, F::from_f64(3.0), F::ZERO, F::TWO];
+    let table = PiecewiseConstant1D::new(&weights, F::ZERO, F::from_f64(4.0)).unwrap();
+    let step = move |x: F| weights[(x.into_f64() as usize).min(3)];
+    let mut estimator = ImportanceSampled::new(table, step);
+    let estimate = estimator.estimate(&mut Pcg32::new(6, 2), 1000);
+    // f/p = the table's integral, 6, for every sample: exact up to rounding.
+    assert!(
+        (estimate.value - 6.0).abs() <= 1e-5,
+        "{} {estimate:?}",
+        F::NAME
+    );
+    assert!(estimate.standard_error() <= 1e-5);
+}
+
+#[test]
+fn importance_with_inversion_samplers_f32() {
+    importance_with_inversion::<f32>();
+}
+
+#[test]
+fn importance_with_inversion_samplers_f64() {
+    importance_with_inversion::<f64>();
 }
