@@ -1,0 +1,554 @@
+//! `cargo xtask bench [--quick] [--smoke]`: run time against error.
+//!
+//! For every configuration (plain MC on PCG32, stratified, Latin hypercube, RQMC with
+//! Owen-scrambled Sobol and Halton, importance sampling, the direct-lighting strategies) on
+//! every problem (the Genz families at d = 2, 5, 10, a 2D disk indicator, the hemisphere
+//! scenes of `../shared/REFERENCE.md`), the RMSE over R independent replicates at
+//! N = 2⁴ … 2²⁰ and the wall time per estimate; then the log–log slope, the time to reach 10⁻³
+//! relative RMSE, the efficiency 1/(MSE·time), and an adaptive RQMC run with a t-interval over
+//! scrambles. Writes `target/bench/report.md` and two SVG plots per problem.
+//!
+//! Options: `--quick` (N ≤ 2¹⁴), `--smoke` (N ≤ 2⁶, R = 4: exercises every path in seconds,
+//! its figures mean nothing), `--replicates R`, `--max-log2 K`, `--seed S`, `--out DIR`.
+//! A configuration stops growing N once its next level's R estimates would take more than
+//! `--budget` seconds (default 60, 1 with `--quick`): the slow ones (Owen-scrambled Halton) end at a smaller N, and the
+//! report says where each series ends.
+
+mod plots;
+mod problems;
+mod report;
+mod study;
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use montecarlo::estimate::{Accumulator, Estimator, StoppingRule, run_replicated_until, run_until};
+
+use problems::{Family, Genz, Scene};
+use report::{ProblemReport, slope, time_to_target};
+use study::{Problem, replicate_seed};
+
+struct Options {
+    smoke: bool,
+    quick: bool,
+    replicates: u64,
+    max_log2: u32,
+    seed: u64,
+    out: PathBuf,
+    budget_seconds: f64,
+}
+
+const USAGE: &str = "usage: cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]";
+
+fn parse(args: &[String]) -> Result<Options, String> {
+    let mut quick = false;
+    let mut smoke = false;
+    let mut replicates = None;
+    let mut max_log2 = None;
+    let mut seed = 2026;
+    let mut budget = None;
+    let mut out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/bench");
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = |name: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{name} needs a value"))
+        };
+        match a.as_str() {
+            "--quick" => quick = true,
+            "--smoke" => smoke = true,
+            "--replicates" => {
+                let v = value("--replicates")?;
+                replicates = Some(
+                    v.parse::<u64>()
+                        .ok()
+                        .filter(|&r| r >= 2)
+                        .ok_or_else(|| format!("--replicates: `{v}` is not a count ≥ 2"))?,
+                );
+            }
+            "--max-log2" => {
+                let v = value("--max-log2")?;
+                max_log2 = Some(
+                    v.parse::<u32>()
+                        .ok()
+                        .filter(|k| (4..=24).contains(k))
+                        .ok_or_else(|| format!("--max-log2: `{v}` is not in 4..=24"))?,
+                );
+            }
+            "--seed" => {
+                let v = value("--seed")?;
+                seed = v
+                    .parse()
+                    .map_err(|_| format!("--seed: `{v}` is not a u64"))?;
+            }
+            "--out" => out = value("--out")?.into(),
+            "--budget" => {
+                let v = value("--budget")?;
+                budget = Some(v.parse::<f64>().ok().filter(|b| *b > 0.0).ok_or_else(|| {
+                    format!("--budget: `{v}` is not a positive number of seconds")
+                })?);
+            }
+            "--help" | "-h" => return Err(USAGE.into()),
+            other => return Err(format!("unknown option `{other}`\n{USAGE}")),
+        }
+    }
+    let default_log2 = if smoke {
+        6
+    } else if quick {
+        14
+    } else {
+        20
+    };
+    Ok(Options {
+        smoke,
+        quick,
+        replicates: replicates.unwrap_or(if smoke { 4 } else { 30 }),
+        max_log2: max_log2.unwrap_or(default_log2),
+        seed,
+        out,
+        budget_seconds: budget.unwrap_or(if smoke {
+            0.5
+        } else if quick {
+            1.0
+        } else {
+            60.0
+        }),
+    })
+}
+
+/// The problems of the study, in report order.
+fn problems() -> Vec<Problem> {
+    let mut problems = Vec::new();
+    for d in [2, 5, 10] {
+        for family in Family::ALL {
+            problems.push(Problem::Genz(Genz::new(family, d)));
+        }
+    }
+    problems.push(Problem::Disk);
+    problems.push(Problem::Scene(Scene::UniformEnvironment));
+    problems.push(Problem::Scene(Scene::SphereLight30));
+    problems
+}
+
+fn slug(name: &str) -> String {
+    let mut s = String::new();
+    for c in name.chars() {
+        if c.is_ascii_alphanumeric() {
+            s.push(c.to_ascii_lowercase());
+        } else if !s.ends_with('_') {
+            s.push('_');
+        }
+    }
+    s.trim_matches('_').to_string()
+}
+
+/// An estimator wrapper that counts the points it consumes.
+struct Counting<E> {
+    inner: E,
+    points: u64,
+}
+
+impl<E: Estimator<f64>> Estimator<f64> for Counting<E> {
+    fn accumulate<S: mc_core::UniformSource<f64> + ?Sized>(
+        &mut self,
+        source: &mut S,
+        first_index: u64,
+        count: u64,
+        into: &mut Accumulator,
+    ) {
+        self.points += count;
+        self.inner.accumulate(source, first_index, count, into);
+    }
+}
+
+/// The adaptive runs of the time target, over `runs` independent seeds.
+struct AdaptiveRow {
+    problem: String,
+    method: String,
+    runs: usize,
+    median_seconds: f64,
+    p90_seconds: f64,
+    median_points: u64,
+    converged: usize,
+    covered: usize,
+    median_relative_error: f64,
+    max_relative_error: f64,
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn quantile(v: &mut [f64], q: f64) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[((v.len() - 1) as f64 * q).round() as usize]
+}
+
+/// RQMC (Owen Sobol, `replicates` scrambles, 95% t-interval, relative half-width ≤ 10⁻³,
+/// first batch 16 points per scramble, doubling) and, for contrast, plain MC on PCG32 with the
+/// same rule, on a d = 5 Genz problem.
+fn adaptive(
+    genz: &Genz,
+    replicates: u64,
+    runs: usize,
+    budget: u64,
+    seed: u64,
+    plain: bool,
+) -> Result<AdaptiveRow, String> {
+    let exact = genz.exact();
+    let mut rule = StoppingRule::new(0.0, 1e-3).map_err(|e| e.to_string())?;
+    rule.max_samples = budget;
+    rule.batch_size = if plain { 4096 } else { 16 };
+    let (mut times, mut points, mut errors) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut converged, mut covered) = (0, 0);
+    for run in 0..runs {
+        let mut estimator = Counting {
+            inner: study::genz_box::<5>(genz),
+            points: 0,
+        };
+        let start = Instant::now();
+        let result = if plain {
+            let mut source = mc_rng::Pcg32::from_seed_and_index(seed, run as u64);
+            run_until(&mut estimator, &mut source, &rule)
+        } else {
+            run_replicated_until(
+                &mut estimator,
+                |r| study::sobol_source(replicate_seed(seed, 1000 + run, 0, r)),
+                replicates,
+                &rule,
+            )
+        }
+        .map_err(|e| e.to_string())?;
+        times.push(start.elapsed().as_secs_f64());
+        points.push(estimator.points as f64);
+        let error = (result.estimate.value - exact).abs();
+        errors.push(error / exact.abs());
+        converged += usize::from(result.converged);
+        covered += usize::from(error <= result.half_width);
+    }
+    Ok(AdaptiveRow {
+        problem: format!("Genz {} d=5", genz.family.name()),
+        method: if plain {
+            "plain MC (PCG32), normal interval".into()
+        } else {
+            format!("RQMC Owen Sobol, R = {replicates} scrambles, t-interval")
+        },
+        runs,
+        median_seconds: median(&mut times.clone()),
+        p90_seconds: quantile(&mut times, 0.9),
+        median_points: median(&mut points) as u64,
+        converged,
+        covered,
+        median_relative_error: median(&mut errors.clone()),
+        max_relative_error: errors.iter().copied().fold(0.0, f64::max),
+    })
+}
+
+/// Runs the study; see the module docs.
+pub fn run(args: &[String]) -> ExitCode {
+    let options = match parse(args) {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    match study_and_report(&options) {
+        Ok(path) => {
+            println!("report: {}", path.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn study_and_report(o: &Options) -> Result<PathBuf, String> {
+    let start = Instant::now();
+    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
+    let sizes: Vec<u64> = (4..=o.max_log2).map(|k| 1u64 << k).collect();
+    let mut reports = Vec::new();
+    for (p, problem) in problems().iter().enumerate() {
+        let prepared = study::prepare(problem)?;
+        let mut series = Vec::new();
+        let problem_start = Instant::now();
+        for (c, config) in problem.configs().iter().enumerate() {
+            series.push(study::measure(
+                problem,
+                p,
+                &prepared,
+                c,
+                config,
+                &sizes,
+                o.replicates,
+                o.seed,
+                o.budget_seconds,
+            )?);
+        }
+        let name = problem.name();
+        eprintln!("{name}: {:.1} s", problem_start.elapsed().as_secs_f64());
+        reports.push(ProblemReport {
+            slug: slug(&name),
+            name,
+            exact: problem.exact(),
+            smooth_low_dimensional: matches!(problem, Problem::Genz(g) if g.family.is_smooth() && g.dimensions() <= 5),
+            series,
+        });
+    }
+    let study_seconds = start.elapsed().as_secs_f64();
+
+    // The time target: adaptive RQMC with a t-interval over scrambles at d = 5.
+    let (runs, budget) = if o.smoke {
+        (1, 1 << 12)
+    } else if o.quick {
+        (21, 1 << 22)
+    } else {
+        (101, 1 << 24)
+    };
+    let mut adaptive_rows = Vec::new();
+    for family in [
+        Family::Gaussian,
+        Family::Continuous,
+        Family::Oscillatory,
+        Family::ProductPeak,
+    ] {
+        let genz = Genz::new(family, 5);
+        for replicates in [4, 8, 16] {
+            adaptive_rows.push(adaptive(
+                &genz,
+                replicates,
+                runs,
+                budget,
+                o.seed ^ 0xada,
+                false,
+            )?);
+        }
+        if matches!(family, Family::Gaussian | Family::Continuous) {
+            adaptive_rows.push(adaptive(
+                &genz,
+                0,
+                runs.min(5),
+                budget,
+                o.seed ^ 0x91a1,
+                true,
+            )?);
+        }
+    }
+
+    let mut plot_errors = Vec::new();
+    for r in &reports {
+        if let Err(e) = plots::write(r, &o.out) {
+            plot_errors.push(e);
+        }
+    }
+    let markdown = render(
+        o,
+        &reports,
+        &adaptive_rows,
+        study_seconds,
+        start.elapsed().as_secs_f64(),
+        &plot_errors,
+    );
+    let path = o.out.join("report.md");
+    std::fs::write(&path, &markdown).map_err(|e| format!("{}: {e}", path.display()))?;
+    print!("{}", summary(&reports, &adaptive_rows));
+    Ok(path)
+}
+
+/// The three targets of the issue, as text.
+fn summary(reports: &[ProblemReport], adaptive_rows: &[AdaptiveRow]) -> String {
+    let mut out = String::new();
+    let plain: Vec<(String, f64)> = reports
+        .iter()
+        .flat_map(|r| {
+            r.series
+                .iter()
+                .filter(|s| s.config.is_plain())
+                .filter_map(move |s| {
+                    slope(&s.levels).map(|v| (format!("{} / {}", r.name, s.config.name), v))
+                })
+        })
+        .collect();
+    let within = plain
+        .iter()
+        .filter(|(_, v)| (v + 0.5).abs() <= 0.05)
+        .count();
+    let (lo, hi) = plain.iter().fold((f64::MAX, f64::MIN), |(a, b), (_, v)| {
+        (a.min(*v), b.max(*v))
+    });
+    if plain.is_empty() {
+        let _ = writeln!(
+            out,
+            "- Plain MC slope: no fit (fewer than 3 levels with N ≥ {}).",
+            report::FIT_FROM_N
+        );
+    } else {
+        let _ = writeln!(
+            out,
+            "- Plain MC slope: {within}/{} within −0.50 ± 0.05 (range {lo:+.3} … {hi:+.3}).",
+            plain.len()
+        );
+    }
+    for (name, v) in plain.iter().filter(|(_, v)| (v + 0.5).abs() > 0.05) {
+        let _ = writeln!(out, "  - outside: {name}: {v:+.3}");
+    }
+    let sobol: Vec<(String, Option<f64>)> = reports
+        .iter()
+        .filter(|r| r.smooth_low_dimensional)
+        .flat_map(|r| {
+            r.series
+                .iter()
+                .filter(|s| s.config.is_owen_sobol())
+                .map(move |s| (r.name.clone(), slope(&s.levels)))
+        })
+        .collect();
+    let met = sobol
+        .iter()
+        .filter(|(_, v)| v.is_some_and(|v| v <= -1.3))
+        .count();
+    let _ = writeln!(
+        out,
+        "- Owen Sobol slope ≤ −1.3 on smooth Genz at d ≤ 5: {met}/{}:",
+        sobol.len()
+    );
+    for (name, v) in &sobol {
+        let _ = writeln!(
+            out,
+            "  - {name}: {}",
+            v.map_or("—".into(), |v| format!("{v:+.3}"))
+        );
+    }
+    let _ = writeln!(
+        out,
+        "- Adaptive runs to a 95% half-width ≤ 10⁻³·|mean| (target ≤ 0.5 ms for RQMC on Gaussian and continuous d=5):"
+    );
+    for a in adaptive_rows {
+        let _ = writeln!(
+            out,
+            "  - {} / {}: median {} (p90 {}), median {} points, converged {}/{}, truth inside the interval {}/{}, median |error|/I {:.2e}, max {:.2e}",
+            a.problem,
+            a.method,
+            report::seconds(a.median_seconds),
+            report::seconds(a.p90_seconds),
+            a.median_points,
+            a.converged,
+            a.runs,
+            a.covered,
+            a.runs,
+            a.median_relative_error,
+            a.max_relative_error
+        );
+    }
+    out
+}
+
+fn render(
+    o: &Options,
+    reports: &[ProblemReport],
+    adaptive_rows: &[AdaptiveRow],
+    study_seconds: f64,
+    total_seconds: f64,
+    plot_errors: &[String],
+) -> String {
+    let mut md = String::new();
+    let mode = if o.smoke {
+        " --smoke"
+    } else if o.quick {
+        " --quick"
+    } else {
+        ""
+    };
+    let _ = writeln!(md, "# Run time against error\n");
+    let _ = writeln!(
+        md,
+        "Command: `cargo xtask bench{mode}` (seed {}, R = {} replicates, N = 2⁴ … 2^{}, a series stops before a level whose R estimates would exceed {} s), {} hardware threads available, study run single-threaded. \
+         Study {:.1} s, total {:.1} s. Times are the median wall-clock time of one estimate over the R replicates on this machine (a noisy shared VM): compare configurations \
+         within one report, not across machines.{}\n",
+        o.seed,
+        o.replicates,
+        o.max_log2,
+        o.budget_seconds,
+        std::thread::available_parallelism().map_or(1, |n| n.get()),
+        study_seconds,
+        total_seconds,
+        if o.smoke {
+            " **Smoke mode: the figures below are meaningless.**"
+        } else {
+            ""
+        }
+    );
+    let _ = writeln!(
+        md,
+        "Genz parameters: cᵢ = Σc/d with Σc = 9 (oscillatory), 7.25 (product peak), 7.03 (Gaussian), 10 (continuous); \
+         wᵢ = 0.1 + 0.8·frac(0.5 + i(√5 − 1)/2). The disk has radius 0.4 centred in the unit square. \
+         Importance sampling: a product of 64-bin `PiecewiseConstant1D` densities tabulated from each 1D factor (built once, not timed). \
+         Slopes are least-squares fits of ln RMSE on ln N over N ≥ {}. Efficiency is 1/(relative MSE × seconds) at the largest N.\n",
+        report::FIT_FROM_N
+    );
+    let _ = writeln!(md, "## Targets\n");
+    md.push_str(&summary(reports, adaptive_rows));
+    md.push('\n');
+    let _ = writeln!(md, "## Adaptive runs (d = 5)\n");
+    let _ = writeln!(
+        md,
+        "| problem | method | runs | median time | p90 time | median points | converged | truth inside 95% interval | median rel. error | max rel. error |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|");
+    for a in adaptive_rows {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {}/{} | {}/{} | {:.2e} | {:.2e} |",
+            a.problem,
+            a.method,
+            a.runs,
+            report::seconds(a.median_seconds),
+            report::seconds(a.p90_seconds),
+            a.median_points,
+            a.converged,
+            a.runs,
+            a.covered,
+            a.runs,
+            a.median_relative_error,
+            a.max_relative_error
+        );
+    }
+    md.push('\n');
+    let _ = writeln!(md, "## Per problem\n");
+    for r in reports {
+        md.push_str(&report::problem_table(r));
+    }
+    let _ = writeln!(md, "## Time to 10⁻³ relative RMSE, all problems\n");
+    let _ = writeln!(md, "| problem | fastest configuration | time |");
+    let _ = writeln!(md, "|---|---|---|");
+    for r in reports {
+        let best = r
+            .series
+            .iter()
+            .filter_map(|s| {
+                time_to_target(&s.levels)
+                    .seconds()
+                    .map(|t| (s.config.name, t))
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} |",
+            r.name,
+            best.map_or("—", |b| b.0),
+            best.map_or("—".into(), |b| report::seconds(b.1))
+        );
+    }
+    if !plot_errors.is_empty() {
+        let _ = writeln!(md, "\nPlots not written:\n");
+        for e in plot_errors {
+            let _ = writeln!(md, "- {e}");
+        }
+    }
+    md
+}

@@ -1,0 +1,354 @@
+//! Estimator rows of `cargo xtask validate`: calibration of the 95% interval, calibration of
+//! the reported standard error, and unbiasedness, each over many independent seeds with a
+//! known answer.
+//!
+//! Each configuration gives three rows, all under the suite's Holm correction:
+//! - **coverage**: the fraction of seeds whose 95% interval holds the truth. H₀: coverage in
+//!   [0.93, 0.97] (shared/REFERENCE.md); the p-value is the one-sided binomial (normal) tail
+//!   beyond the nearer edge, 1 inside the band.
+//! - **σ̂ ratio**: mean reported standard error over the empirical spread of the estimates.
+//!   H₀: ratio in [0.8, 1.25]; the spread's own sampling error, sd(log ratio) ≈ 1/√(2(S−1)),
+//!   gives the p-value outside the band.
+//! - **z-score**: (mean of the S estimates − truth)/(spread/√S). H₀: unbiased; two-sided normal.
+
+use mc_core::{Float, Vector3};
+use mc_estimate::{
+    Antithetic, ControlVariate, DirectLighting, Estimate, Estimator, ImportanceSampled,
+    LightingStrategy, MisHeuristic, SphereLight, StratifiedInterval, UniformBox, UniformInterval,
+    replicated,
+};
+use mc_inversion::Exponential;
+use mc_qmc::{Sequence, Sobol, SobolScramble};
+use mc_rng::Pcg32;
+use statrs::function::erf::erfc;
+
+use crate::validate::{Histogram, Row};
+
+/// P(Z > z) for a standard normal Z.
+fn upper_tail(z: f64) -> f64 {
+    0.5 * erfc(z / std::f64::consts::SQRT_2)
+}
+
+/// The p-value of H₀: θ ∈ [low, high], for an estimate `observed` with standard error `sigma`.
+fn band_p_value(observed: f64, low: f64, high: f64, sigma: f64) -> f64 {
+    if observed.is_nan() || sigma.is_nan() {
+        return f64::NAN;
+    }
+    if observed < low {
+        upper_tail((low - observed) / sigma)
+    } else if observed > high {
+        upper_tail((observed - high) / sigma)
+    } else {
+        1.0
+    }
+}
+
+fn row(
+    name: &str,
+    params: &str,
+    precision: &'static str,
+    test: String,
+    n: usize,
+    statistic: f64,
+    p_value: f64,
+) -> Row {
+    Row {
+        sampler: name.to_string(),
+        params: params.to_string(),
+        precision,
+        test,
+        n,
+        statistic,
+        p_value,
+        mutant: false,
+        histogram: Histogram::default(),
+        verdict: String::new(),
+        failed: false,
+    }
+}
+
+/// The three rows of one configuration, from `seeds` runs of `run(seed)`.
+fn calibrate<F: Float>(
+    name: &str,
+    params: &str,
+    truth: f64,
+    seeds: u64,
+    base_seed: u64,
+    unbiased: bool,
+    mut run: impl FnMut(u64) -> Estimate,
+) -> Vec<Row> {
+    let mut covered = 0u64;
+    let mut sum = 0.0;
+    let mut sum_squares = 0.0;
+    let mut sum_standard_error = 0.0;
+    for seed in 0..seeds {
+        let estimate = run(base_seed.wrapping_mul(1_000_003).wrapping_add(seed));
+        let interval = estimate
+            .confidence_interval(0.95)
+            .expect("0.95 is a valid level");
+        if interval.contains(truth) {
+            covered += 1;
+        }
+        sum += estimate.value;
+        sum_squares += estimate.value * estimate.value;
+        sum_standard_error += estimate.standard_error();
+    }
+    let s = seeds as f64;
+    let mean = sum / s;
+    let spread = ((sum_squares - s * mean * mean).max(0.0) / (s - 1.0)).sqrt();
+    let coverage = covered as f64 / s;
+    let coverage_sigma = (0.95 * 0.05 / s).sqrt();
+    let ratio = (sum_standard_error / s) / spread;
+    let log_ratio_sigma = 1.0 / (2.0 * (s - 1.0)).sqrt();
+    let mut rows = vec![
+        row(
+            name,
+            params,
+            F::NAME,
+            "95% interval coverage ∈ [0.93, 0.97]".into(),
+            seeds as usize,
+            coverage,
+            band_p_value(coverage, 0.93, 0.97, coverage_sigma),
+        ),
+        row(
+            name,
+            params,
+            F::NAME,
+            "σ̂ / spread ∈ [0.8, 1.25]".into(),
+            seeds as usize,
+            ratio,
+            band_p_value(ratio.ln(), 0.8f64.ln(), 1.25f64.ln(), log_ratio_sigma),
+        ),
+    ];
+    if unbiased {
+        let z = (mean - truth) / (spread / s.sqrt());
+        // An exact estimator (zero spread at the truth) has z = 0/0: that is a pass.
+        let z = if spread == 0.0 && mean == truth {
+            0.0
+        } else {
+            z
+        };
+        rows.push(row(
+            name,
+            params,
+            F::NAME,
+            "unbiasedness z-score".into(),
+            seeds as usize,
+            z,
+            2.0 * upper_tail(z.abs()),
+        ));
+    }
+    rows
+}
+
+/// Every estimator configuration's rows in precision `F`.
+pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Vec<Row> {
+    let seeds: u64 = if quick { 1000 } else { 4000 };
+    let e = std::f64::consts::E;
+    let mut rows = Vec::new();
+    let stream = |name: &str| -> u64 {
+        name.bytes().fold(seed ^ F::MANTISSA_DIGITS as u64, |h, b| {
+            mc_rng::mix64(h ^ b as u64)
+        })
+    };
+
+    if keep("uniform-interval") {
+        let base = stream("uniform-interval");
+        rows.extend(calibrate::<F>(
+            "uniform-interval",
+            "∫₀¹ x², N=1000",
+            1.0 / 3.0,
+            seeds,
+            base,
+            true,
+            |s| {
+                UniformInterval::new(F::ZERO, F::ONE, |x: F| x * x)
+                    .expect("valid")
+                    .estimate(&mut Pcg32::from_seed_and_index(base, s), 1000)
+            },
+        ));
+    }
+    if keep("uniform-box") {
+        let base = stream("uniform-box");
+        let half_pi = F::FRAC_PI_2;
+        rows.extend(calibrate::<F>(
+            "uniform-box",
+            "∫ Π sin xᵢ on [0,π/2]⁵, N=1000",
+            1.0,
+            seeds,
+            base,
+            true,
+            |s| {
+                UniformBox::new([F::ZERO; 5], [half_pi; 5], |p: &[F; 5]| {
+                    p.iter().map(|x| x.sin()).fold(F::ONE, |a, b| a * b)
+                })
+                .expect("valid")
+                .estimate(&mut Pcg32::from_seed_and_index(base, s), 1000)
+            },
+        ));
+    }
+    if keep("importance-exponential") {
+        let base = stream("importance-exponential");
+        let sampler = Exponential::<F>::new(F::ONE).expect("valid");
+        rows.extend(calibrate::<F>(
+            "importance-exponential",
+            "∫₀^∞ x²e^(−x) by Exp(1), N=1000",
+            2.0,
+            seeds,
+            base,
+            true,
+            |s| {
+                ImportanceSampled::new(sampler, |x: F| x * x * (-x).exp())
+                    .estimate(&mut Pcg32::from_seed_and_index(base, s), 1000)
+            },
+        ));
+    }
+    let cos_alpha = F::from_f64(30f64.to_radians().cos());
+    let light = SphereLight::new(
+        <F::Vec3 as Vector3<F>>::new(F::ZERO, F::ZERO, F::ONE),
+        F::from_f64(0.25),
+    )
+    .expect("valid");
+    let radiance = move |w: F::Vec3| if w.z() >= cos_alpha { F::ONE } else { F::ZERO };
+    for (name, strategy) in [
+        (
+            "direct-lighting-uniform",
+            LightingStrategy::UniformHemisphere,
+        ),
+        ("direct-lighting-cosine", LightingStrategy::CosineHemisphere),
+        ("direct-lighting-cone", LightingStrategy::LightCone(light)),
+        (
+            "direct-lighting-mis",
+            LightingStrategy::MultipleImportance(light, MisHeuristic::Power),
+        ),
+    ] {
+        if keep(name) {
+            let base = stream(name);
+            rows.extend(calibrate::<F>(
+                name,
+                "sphere light α=30°, E=π/4, N=256",
+                std::f64::consts::FRAC_PI_4,
+                seeds,
+                base,
+                true,
+                |s| {
+                    DirectLighting::new(strategy, radiance)
+                        .estimate(&mut Pcg32::from_seed_and_index(base, s), 256)
+                },
+            ));
+        }
+    }
+    if keep("rqmc-owen-sobol") {
+        let base = stream("rqmc-owen-sobol");
+        let truth = (e - 1.0) * 1.317_902_151_454_403_8;
+        rows.extend(calibrate::<F>(
+            "rqmc-owen-sobol",
+            "∫ e^(x+yz) on [0,1]³, 8 scrambles × 256",
+            truth,
+            seeds,
+            base,
+            true,
+            |s| {
+                let mut estimator = UniformBox::new([F::ZERO; 3], [F::ONE; 3], |p: &[F; 3]| {
+                    (p[0] + p[1] * p[2]).exp()
+                })
+                .expect("valid");
+                replicated(
+                    &mut estimator,
+                    |r| Sequence::new(Sobol::new(SobolScramble::Owen, mc_rng::mix64(base ^ s) ^ r)),
+                    8,
+                    256,
+                )
+                .expect("positive counts")
+            },
+        ));
+    }
+    if keep("stratified-interval") {
+        let base = stream("stratified-interval");
+        rows.extend(calibrate::<F>(
+            "stratified-interval",
+            "∫₀¹ eˣ, 128 strata × 2",
+            e - 1.0,
+            seeds,
+            base,
+            true,
+            |s| {
+                StratifiedInterval::new(F::ZERO, F::ONE, 128, 2, |x: F| x.exp())
+                    .expect("valid")
+                    .estimate(&mut Pcg32::from_seed_and_index(base, s))
+            },
+        ));
+    }
+    if keep("antithetic") {
+        let base = stream("antithetic");
+        rows.extend(calibrate::<F>(
+            "antithetic",
+            "∫₀¹ eˣ, 500 pairs",
+            e - 1.0,
+            seeds,
+            base,
+            true,
+            |s| {
+                Antithetic::new([F::ZERO], [F::ONE], |p: &[F; 1]| p[0].exp())
+                    .expect("valid")
+                    .estimate(&mut Pcg32::from_seed_and_index(base, s), 500)
+            },
+        ));
+    }
+    if keep("control-variate") {
+        // β is estimated from the same samples: an O(1/N) bias, so no z-score row.
+        let base = stream("control-variate");
+        rows.extend(calibrate::<F>(
+            "control-variate",
+            "∫₀¹ eˣ with 1 + x, N=1000",
+            e - 1.0,
+            seeds,
+            base,
+            false,
+            |s| {
+                ControlVariate::new(F::ZERO, F::ONE, |x: F| x.exp(), |x: F| F::ONE + x, 1.5)
+                    .expect("valid")
+                    .estimate(&mut Pcg32::from_seed_and_index(base, s), 1000)
+            },
+        ));
+    }
+    rows
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn band_p_values() {
+        assert_eq!(band_p_value(0.95, 0.93, 0.97, 0.01), 1.0);
+        assert!((band_p_value(0.91, 0.93, 0.97, 0.01) - upper_tail(2.0)).abs() <= 1e-15);
+        assert!((band_p_value(0.99, 0.93, 0.97, 0.01) - upper_tail(2.0)).abs() <= 1e-15);
+        assert!(band_p_value(f64::NAN, 0.93, 0.97, 0.01).is_nan());
+    }
+
+    #[test]
+    fn a_miscalibrated_estimator_is_caught() {
+        // Reporting half the true standard error: coverage ≈ 68% and σ̂ ratio ≈ 0.5.
+        let rows = calibrate::<f64>("halved", "", 0.5, 1000, 1, true, |s| {
+            let mut estimate = UniformInterval::new(0.0f64, 1.0, |x| x)
+                .expect("valid")
+                .estimate(&mut Pcg32::from_seed_and_index(9, s), 100);
+            estimate.variance_of_mean /= 4.0;
+            estimate
+        });
+        assert!(rows[0].p_value < 1e-10, "{:?}", rows[0]);
+        assert!(rows[1].p_value < 1e-10, "{:?}", rows[1]);
+        assert!(rows[2].p_value > 1e-6, "{:?}", rows[2]);
+    }
+
+    #[test]
+    fn a_biased_estimator_is_caught() {
+        let rows = calibrate::<f64>("biased", "", 0.5, 1000, 1, true, |s| {
+            UniformInterval::new(0.0f64, 1.0, |x| x + 0.01)
+                .expect("valid")
+                .estimate(&mut Pcg32::from_seed_and_index(9, s), 1000)
+        });
+        assert!(rows[2].p_value < 1e-10, "{:?}", rows[2]);
+    }
+}
