@@ -23,9 +23,8 @@
 //!   inside the support, and its pdf is positive: no zero-probability bin, cell, segment or
 //!   end point is ever returned.
 //! - The continuous 1D samplers are monotone non-decreasing in `u` (stratified and QMC inputs
-//!   rely on it). The one exception is f64 [`Linear`] and [`PiecewiseLinear1D`] on an
-//!   *increasing* segment, whose cancellation-free root can step back by a few f64 ulps
-//!   between adjacent inputs (see the table below; never observed in f32).
+//!   rely on it), down to adjacent floats: every rounded operation of each sampler is
+//!   monotone in `u`.
 //! - `sample_with_pdf(u).1 == pdf(sample(u))` exactly.
 //! - `invert(sample(u))` is within the bound below of `u`.
 //!
@@ -49,17 +48,17 @@
 //! |---|---|---|---|---|---|
 //! | [`Exponential`] | ≤ 1 ulp at λ = 1 (every lattice point), ≤ 2 ulps other λ | 0.42 / 0.5 ε | 0.42 / 0.5 ε | 2 | 0 / 0 |
 //! | [`TruncatedExponential`] (λ = 0 … 50) | 0 ulps | 0.30 / 0.5 ε | 0.77 / 1.0 ε | 2 | 0 / 0 |
-//! | [`Linear`] | ≤ 1 ulp | 0.30 / 0.5 ε | 1.06 / 2.0 ε | 2 | 0 / ≤ 4 ulps (increasing densities only) |
+//! | [`Linear`] | ≤ 1 ulp | 0.30 / 0.5 ε | 1.58 / 3.0 ε | 2 | 0 / 0 |
 //! | [`Tent`] | ≤ 1 ulp | 0.11 / 0.12 ε | 1.00 / 1.0 ε | 2 | 0 / 0 |
 //! | [`PiecewiseConstant1D`] | ≤ 1 ulp | 0.70 / 3.5 ε | 1.17 / 3.0 ε | 4 | 0 / 0 |
-//! | [`PiecewiseLinear1D`] | ≤ 1 ulp | 0.33 / 0.75 ε | 0.81 / 2.0 ε | 4 | 0 / ≤ 1 ulp (increasing segments only) |
+//! | [`PiecewiseLinear1D`] | ≤ 1 ulp | 0.33 / 0.75 ε | 0.83 / 2.0 ε | 4 | 0 / 0 |
 //! | [`PiecewiseConstant2D`] (5 × 4, zeros) | 0 ulps | 0.5 ε per coordinate | 1.0 ε per coordinate | 8 ε·(1 + Σv) | — |
 //! | [`AliasTable`] (12 weights, 7 zero) | pmf and remaining u: 0 ulps | — | — | `sample(invert(i)) = i` | — |
 //!
-//! The f64 steps back come from the cancellation-free root `t = r(a + b)/(a + √((1 − r)a² + r·b²))`
-//! on an increasing segment (numerator and denominator both grow with `r`); they are below
-//! the resolution of any stratification, and the f32 samplers, computed in f64 and rounded,
-//! showed none. Everything else is monotone operation by operation.
+//! The linear roots are written so that every rounded step is monotone in `u`: on an
+//! increasing density the root is divided through by `r`, `t = (a + b)/(a/r + √((a²/r + b² −
+//! a²)/r))` (see `math::invert_linear`), where every term grows as `r` shrinks. The f32
+//! samplers are computed in f64 and rounded, which is monotone too.
 //!
 //! Sampling a [`PiecewiseConstant1D`] goes through a guide table rather than a binary search:
 //! measured (release, one shared core, f64, `sample` including the pdf-consistency check),

@@ -39,13 +39,34 @@ pub(crate) fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
 /// The root `t ∈ [0, 1]` of the CDF of the density proportional to `(1 − t)·a + t·b` on
 /// `[0, 1]` at level `r ∈ [0, 1)`, with `a, b ≥ 0`, not both 0.
 ///
-/// The quadratic `(b − a)/2·t² + a·t − r·(a + b)/2 = 0` is solved in the cancellation-free
-/// form `t = r(a + b) / (a + √((1 − r)a² + r·b²))`, which needs no case for `a = b` (it gives
-/// `t = r`) and no 0/0: the denominator vanishes only at `a = 0, r = 0`, where `t = 0`.
+/// The quadratic `(b − a)/2·t² + a·t − r·(a + b)/2 = 0` is solved without cancellation, and so
+/// that every rounded operation is monotone in `r` (stratified and QMC inputs rely on
+/// `sample` never stepping back):
+/// - decreasing or flat density (`b ≤ a`): `t = r(a + b) / (a + √((1 − r)a² + r·b²))`, which
+///   gives `t = r` for `a = b` and has no 0/0;
+/// - increasing density (`b > a`): the same root divided through by `r`,
+///   `t = (a + b)·K / (a·σ + √(σ·(a²σ + (b² − a²)·K)))` with `σ = K/r`. Every operation is
+///   then non-decreasing in σ, so `t` is non-decreasing in `r`, and all terms are positive.
+///   `K = 1`, or `K = 2⁻⁶⁰⁰` for `r < 2⁻⁵⁰⁰` so that `σ²` cannot overflow; a power of two
+///   scales every rounded step exactly, so both give the same bits where both are normal.
 #[inline]
 pub(crate) fn invert_linear(r: f64, a: f64, b: f64) -> f64 {
     let scale = if a > b { a } else { b };
     let (a, b) = (a / scale, b / scale);
+    if b > a {
+        if r <= 0.0 {
+            return 0.0;
+        }
+        // 2⁻⁵⁰⁰ and 2⁻⁶⁰⁰, exact powers of two.
+        let k = if r >= f64::from_bits(0x20b0_0000_0000_0000) {
+            1.0
+        } else {
+            f64::from_bits(0x1a70_0000_0000_0000)
+        };
+        let sigma = k / r;
+        let denominator = a * sigma + sqrt(sigma * (a * a * sigma + (b * b - a * a) * k));
+        return clamp((a + b) * k / denominator, 0.0, 1.0);
+    }
     let denominator = a + sqrt((1.0 - r) * a * a + r * b * b);
     if denominator == 0.0 {
         return 0.0;

@@ -272,8 +272,6 @@ proptest! {
         check_pair(&Linear::<f32>::new(a as f32, b as f32).unwrap(), u1, u2, 2.0)?;
         check_pair(&Tent::<f32>::new(radius as f32).unwrap(), u1, u2, 2.0)?;
         check_pair(&Tent::<f64>::new(radius).unwrap(), u1 as f64, u2 as f64, 2.0)?;
-        // f64 monotonicity of an increasing linear density is only guaranteed up to one ulp
-        // between adjacent inputs; distinct random inputs are far apart.
         check_pair(&Linear::<f64>::new(a, b).unwrap(), u1 as f64, u2 as f64, 2.0)?;
     }
 
@@ -290,5 +288,50 @@ proptest! {
         check_pair(&constant, u1 as f32, u2 as f32, 4.0)?;
         let linear = PiecewiseLinear1D::<f32>::new(&values32, min as f32, max as f32).unwrap();
         check_pair(&linear, u1 as f32, u2 as f32, 4.0)?;
+    }
+}
+
+/// Adjacent f64 inputs never step back on increasing linear densities, where a plain
+/// `r(a + b)/(a + √((1 − r)a² + r·b²))` does (measured: up to 4 ulps in 3% of pairs).
+#[test]
+fn increasing_linear_densities_are_monotone_between_adjacent_f64_inputs() {
+    let linear = [
+        Linear::<f64>::new(0.3, 5.0).unwrap(),
+        Linear::<f64>::new(0.0, 1.0).unwrap(),
+    ];
+    let piecewise = PiecewiseLinear1D::<f64>::new(&[0.0, 0.0, 1.0, 3.0, 0.0], 0.0, 4.0).unwrap();
+    let samplers: [&dyn ContinuousSampler<f64>; 3] = [&linear[0], &linear[1], &piecewise];
+    for sampler in samplers {
+        for k in 0..1u32 << 12 {
+            let mut u = k as f64 / 4096.0;
+            let mut previous = sampler.sample(u);
+            for _ in 0..64 {
+                u = u.next_up();
+                let x = sampler.sample(u);
+                assert!(
+                    previous <= x,
+                    "steps back at u = {u:e}: {previous:e} > {x:e}"
+                );
+                previous = x;
+            }
+        }
+        // And at the tiniest inputs, across the 2⁻⁵⁰⁰ switch of scaling.
+        let mut u = f64::from_bits(1);
+        let mut previous = sampler.sample(u);
+        for _ in 0..2000 {
+            u *= 1.9;
+            let x = sampler.sample(u);
+            assert!(previous <= x && x.is_finite(), "u = {u:e}");
+            previous = x;
+        }
+        let boundary = 2f64.powi(-500);
+        let mut u = boundary.next_down().next_down().next_down();
+        let mut previous = sampler.sample(u);
+        for _ in 0..6 {
+            u = u.next_up();
+            let x = sampler.sample(u);
+            assert!(previous <= x, "steps back at u = {u:e} near 2⁻⁵⁰⁰");
+            previous = x;
+        }
     }
 }
