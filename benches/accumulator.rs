@@ -25,6 +25,17 @@ macro_rules! accumulate_for {
                 black_box((accumulator.mean(), accumulator.sample_variance()))
             })
         });
+        let widened: Vec<f64> = values.iter().map(|&x| f64::from(x)).collect();
+        $group.bench_function(
+            concat!("accumulator_extend_from_slice_", stringify!($f)),
+            |b| {
+                b.iter(|| {
+                    let mut accumulator = Accumulator::new();
+                    accumulator.extend_from_slice(black_box(&widened));
+                    black_box((accumulator.mean(), accumulator.sample_variance()))
+                })
+            },
+        );
         $group.bench_function(concat!("plain_sum_", stringify!($f)), |b| {
             b.iter(|| {
                 let mut sum = 0.0f64;

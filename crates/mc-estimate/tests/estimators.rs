@@ -599,3 +599,35 @@ fn importance_with_inversion_samplers_f32() {
 fn importance_with_inversion_samplers_f64() {
     importance_with_inversion::<f64>();
 }
+
+/// The slice fast path agrees with pushing value by value, across partial blocks, runs that
+/// hold a NaN or an infinity, and a constant run (exactly zero variance).
+#[test]
+fn extend_from_slice_matches_push() {
+    let mut rng = Pcg32::new(12, 34);
+    let mut values: Vec<f64> = (0..1000).map(|_| 1e6 + rng.uniform::<f64>()).collect();
+    values[70] = f64::NAN;
+    values[300] = f64::INFINITY;
+    values[301] = f64::NEG_INFINITY;
+    for start in [0usize, 1, 37, 64] {
+        let mut pushed = Accumulator::new();
+        let mut extended = Accumulator::new();
+        for &x in &values[..start] {
+            pushed.push(x);
+            extended.push(x);
+        }
+        for &x in &values[start..] {
+            pushed.push(x);
+        }
+        extended.extend_from_slice(&values[start..]);
+        assert_eq!(extended.count(), pushed.count());
+        assert_eq!(extended.nan_count(), pushed.nan_count());
+        assert_eq!(extended.infinite_count(), pushed.infinite_count());
+        assert!((extended.mean() - pushed.mean()).abs() <= 1e-15 * pushed.mean());
+        assert!((extended.sample_variance() / pushed.sample_variance() - 1.0).abs() <= 1e-9);
+    }
+    let mut constant = Accumulator::new();
+    constant.extend_from_slice(&[0.3; 1000]);
+    assert_eq!(constant.mean(), 0.3);
+    assert_eq!(constant.sample_variance(), 0.0);
+}

@@ -355,6 +355,9 @@ fn study_and_report(o: &Options) -> Result<PathBuf, String> {
         start.elapsed().as_secs_f64(),
         &plot_errors,
     );
+    let csv_path = o.out.join("levels.csv");
+    std::fs::write(&csv_path, report::csv(&reports))
+        .map_err(|e| format!("{}: {e}", csv_path.display()))?;
     let path = o.out.join("report.md");
     std::fs::write(&path, &markdown).map_err(|e| format!("{}: {e}", path.display()))?;
     print!("{}", summary(&reports, &adaptive_rows));
@@ -398,30 +401,37 @@ fn summary(reports: &[ProblemReport], adaptive_rows: &[AdaptiveRow]) -> String {
     for (name, v) in plain.iter().filter(|(_, v)| (v + 0.5).abs() > 0.05) {
         let _ = writeln!(out, "  - outside: {name}: {v:+.3}");
     }
-    let sobol: Vec<(String, Option<f64>)> = reports
+    let sobol: Vec<(String, Option<f64>, Option<f64>)> = reports
         .iter()
         .filter(|r| r.smooth_low_dimensional)
         .flat_map(|r| {
             r.series
                 .iter()
                 .filter(|s| s.config.is_owen_sobol())
-                .map(move |s| (r.name.clone(), slope(&s.levels)))
+                .map(move |s| {
+                    (
+                        r.name.clone(),
+                        slope(&s.levels),
+                        report::slope_from(&s.levels, 1024),
+                    )
+                })
         })
         .collect();
     let met = sobol
         .iter()
-        .filter(|(_, v)| v.is_some_and(|v| v <= -1.3))
+        .filter(|(_, v, _)| v.is_some_and(|v| v <= -1.3))
         .count();
     let _ = writeln!(
         out,
         "- Owen Sobol slope ≤ −1.3 on smooth Genz at d ≤ 5: {met}/{}:",
         sobol.len()
     );
-    for (name, v) in &sobol {
+    for (name, v, tail) in &sobol {
         let _ = writeln!(
             out,
-            "  - {name}: {}",
-            v.map_or("—".into(), |v| format!("{v:+.3}"))
+            "  - {name}: {} (fit over N ≥ 1024: {})",
+            v.map_or("—".into(), |v| format!("{v:+.3}")),
+            tail.map_or("—".into(), |v| format!("{v:+.3}"))
         );
     }
     let _ = writeln!(

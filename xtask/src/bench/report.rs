@@ -14,9 +14,14 @@ pub const FIT_FROM_N: u64 = 64;
 /// The least-squares slope of ln RMSE against ln N over the levels with N ≥ [`FIT_FROM_N`] and
 /// RMSE > 0; `None` with fewer than 3 such levels (an exact estimator has no slope).
 pub fn slope(levels: &[Level]) -> Option<f64> {
+    slope_from(levels, FIT_FROM_N)
+}
+
+/// The same fit over the levels with N ≥ `from` only (the asymptotic end).
+pub fn slope_from(levels: &[Level], from: u64) -> Option<f64> {
     let points: Vec<(f64, f64)> = levels
         .iter()
-        .filter(|l| l.n >= FIT_FROM_N && l.rmse > 0.0 && l.rmse.is_finite())
+        .filter(|l| l.n >= from && l.rmse > 0.0 && l.rmse.is_finite())
         .map(|l| ((l.n as f64).ln(), l.rmse.ln()))
         .collect();
     fit(&points)
@@ -151,16 +156,17 @@ pub fn problem_table(problem: &ProblemReport) -> String {
     );
     let _ = writeln!(
         out,
-        "| configuration | slope (N ≥ {FIT_FROM_N}) | rel. RMSE at max N | time / estimate at max N | time to 10⁻³ rel. RMSE | efficiency 1/(relMSE·s) |"
+        "| configuration | slope (N ≥ {FIT_FROM_N}) | slope (N ≥ 1024) | rel. RMSE at max N | time / estimate at max N | time to 10⁻³ rel. RMSE | efficiency 1/(relMSE·s) |"
     );
-    let _ = writeln!(out, "|---|---|---|---|---|---|");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|");
     for s in &problem.series {
         let last = s.levels.last();
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} |",
             s.config.name,
             slope(&s.levels).map_or("— (exact)".into(), |v| format!("{v:+.3}")),
+            slope_from(&s.levels, 1024).map_or("—".into(), |v| format!("{v:+.3}")),
             last.map_or("—".into(), |l| format!(
                 "{:.3e} (N = 2^{})",
                 l.relative_rmse,
@@ -172,6 +178,23 @@ pub fn problem_table(problem: &ProblemReport) -> String {
         );
     }
     out.push('\n');
+    out
+}
+
+/// Every measured level as CSV: problem, configuration, N, RMSE, relative RMSE, seconds.
+pub fn csv(problems: &[ProblemReport]) -> String {
+    let mut out = String::from("problem,configuration,n,rmse,relative_rmse,seconds_per_estimate\n");
+    for p in problems {
+        for s in &p.series {
+            for l in &s.levels {
+                let _ = writeln!(
+                    out,
+                    "\"{}\",\"{}\",{},{:e},{:e},{:e}",
+                    p.name, s.config.name, l.n, l.rmse, l.relative_rmse, l.seconds
+                );
+            }
+        }
+    }
     out
 }
 

@@ -35,8 +35,7 @@ pub fn run(args: &[String]) -> ExitCode {
     let mut only: Option<String> = None;
     let mut threads = std::thread::available_parallelism()
         .map(|n| n.get())
-        .unwrap_or(1)
-        .min(2);
+        .unwrap_or(1);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
