@@ -25,7 +25,7 @@ macro_rules! scalar_pair {
             b.iter(|| {
                 let mut sum: $f = 0.0;
                 for _ in 0..DRAWS {
-                    sum += exponential.sample(rng.uniform::<$f>());
+                    sum += Sampler::sample(&exponential, rng.uniform::<$f>());
                 }
                 black_box(sum)
             })
@@ -92,7 +92,7 @@ macro_rules! batch_pair {
             b.iter(|| {
                 rng.fill_uniform::<$f>(&mut out);
                 for x in out.iter_mut() {
-                    *x = exponential.sample(*x);
+                    *x = Sampler::sample(&exponential, *x);
                 }
                 black_box(&mut out);
             })

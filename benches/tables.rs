@@ -65,7 +65,7 @@ macro_rules! alias_for {
                 b.iter(|| {
                     let mut sum = 0usize;
                     for _ in 0..DRAWS {
-                        sum = sum.wrapping_add(ours.sample(rng.uniform::<$f>()));
+                        sum = sum.wrapping_add(Sampler::sample(&ours, rng.uniform::<$f>()));
                     }
                     black_box(sum)
                 })
@@ -103,7 +103,7 @@ macro_rules! piecewise_for {
             b.iter(|| {
                 let mut sum: $f = 0.0;
                 for _ in 0..DRAWS {
-                    sum += ours.sample(rng.uniform::<$f>());
+                    sum += Sampler::sample(&ours, rng.uniform::<$f>());
                 }
                 black_box(sum)
             })

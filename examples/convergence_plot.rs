@@ -21,6 +21,9 @@ use montecarlo::estimate::{Estimator, UniformBox};
 use montecarlo::qmc::{OwenSobol, Sequence, Stratified};
 
 const REPLICATES: u64 = 32;
+
+/// A test problem: its name, the integrand on [0,1]², and the exact integral.
+type Problem = (&'static str, fn(&[f64; 2]) -> f64, f64);
 const COLOURS: [&str; 3] = ["#1f77b4", "#2ca02c", "#d62728"];
 const METHODS: [&str; 3] = ["plain MC", "stratified", "Owen Sobol"];
 
@@ -66,7 +69,7 @@ fn main() -> std::io::Result<()> {
     let quick = std::env::args().any(|a| a == "--quick");
     let max_power = if quick { 6 } else { 9 };
     let e = std::f64::consts::E;
-    let problems: [(&str, fn(&[f64; 2]) -> f64, f64); 2] = [
+    let problems: [Problem; 2] = [
         (
             "smooth e^(x+y)",
             |p| (p[0] + p[1]).exp(),
@@ -89,7 +92,7 @@ fn main() -> std::io::Result<()> {
         println!("{name}: exact {exact:.6}");
         let mut by_n = Vec::new();
         let mut by_time = Vec::new();
-        for method in 0..3 {
+        for (method, method_name) in METHODS.iter().enumerate() {
             let mut against_n = Vec::new();
             let mut against_time = Vec::new();
             for power in 2..=max_power {
@@ -99,10 +102,7 @@ fn main() -> std::io::Result<()> {
                 against_time.push((seconds.log10(), rmse.log10()));
             }
             let slope = fitted_slope(&against_n);
-            println!(
-                "  {:<11} slope of log RMSE against log N: {slope:+.2}",
-                METHODS[method]
-            );
+            println!("  {method_name:<11} slope of log RMSE against log N: {slope:+.2}");
             by_n.push((against_n, slope));
             by_time.push(against_time);
         }
