@@ -6,52 +6,63 @@ use mc_hemisphere::{CosineHemisphere, Frame, UniformCone, UniformHemisphere};
 
 use crate::{Accumulator, EstimateError, Estimator};
 
+/// g/f for f = n_f p_f > 0 and g = n_g p_g, even where a product overflows: then the ratio
+/// is taken factor by factor, (n_g/n_f)·(p_g/p_f), and two infinite densities count as equal.
+#[inline]
+fn density_ratio<F: Float>(count_f: F, pdf_f: F, count_g: F, pdf_g: F) -> F {
+    let f = count_f * pdf_f;
+    let g = count_g * pdf_g;
+    if f.is_finite() && g.is_finite() {
+        return g / f;
+    }
+    let ratio = (count_g / count_f) * (pdf_g / pdf_f);
+    if ratio.is_nan() { F::ONE } else { ratio }
+}
+
 /// The balance heuristic w = n_f p_f / (n_f p_f + n_g p_g) (Veach 1997).
 ///
-/// Defined as 0 when both densities are 0 (no strategy could have drawn the sample), and
-/// never NaN for finite non-negative inputs.
+/// Defined as 0 when p_f is 0 (this strategy could not have drawn the sample), and never NaN
+/// for non-negative inputs, infinite or overflowing products included.
 ///
 /// ```
 /// use mc_estimate::balance_heuristic;
 /// assert_eq!(balance_heuristic(1.0f32, 3.0, 1.0, 1.0), 0.75);
 /// assert_eq!(balance_heuristic(1.0f64, 0.0, 1.0, 0.0), 0.0);
+/// assert_eq!(balance_heuristic(2.0f32, f32::MAX, 2.0, f32::MAX), 0.5);
 /// ```
 #[inline]
 pub fn balance_heuristic<F: Float>(count_f: F, pdf_f: F, count_g: F, pdf_g: F) -> F {
-    let f = count_f * pdf_f;
-    let g = count_g * pdf_g;
-    if f <= F::ZERO {
+    if !(count_f * pdf_f > F::ZERO) {
         return F::ZERO;
     }
     // f/(f + g) as 1/(1 + g/f): no overflow when f + g would overflow.
-    F::ONE / (F::ONE + g / f)
+    F::ONE / (F::ONE + density_ratio(count_f, pdf_f, count_g, pdf_g))
 }
 
 /// The power heuristic with β = 2: w = f² / (f² + g²), f = n_f p_f, g = n_g p_g.
 ///
 /// Written in ratios, so that f² overflowing is harmless: w = 1/(1 + (g/f)²) when f ≥ g and
-/// (f/g)²/(1 + (f/g)²) otherwise. 0 when both densities are 0; 1 when f is infinite and g
-/// finite.
+/// (f/g)²/(1 + (f/g)²) otherwise. 0 when p_f is 0; 1 when f is infinite and g finite; ½ when
+/// both overflow equally.
 ///
 /// ```
 /// use mc_estimate::power_heuristic;
 /// assert!((power_heuristic(1.0f64, 3.0, 1.0, 1.0) - 0.9).abs() <= 1e-15);
 /// assert_eq!(power_heuristic(1.0f32, 1e30, 1.0, 1.0), 1.0); // f² overflows f32
 /// assert_eq!(power_heuristic(1.0f32, 0.0, 1.0, 0.0), 0.0);
+/// assert_eq!(power_heuristic(f64::MAX, 2.0, f64::MAX, 2.0), 0.5);
 /// ```
 #[inline]
 pub fn power_heuristic<F: Float>(count_f: F, pdf_f: F, count_g: F, pdf_g: F) -> F {
-    let f = count_f * pdf_f;
-    let g = count_g * pdf_g;
-    if f <= F::ZERO {
+    if !(count_f * pdf_f > F::ZERO) {
         return F::ZERO;
     }
-    if f >= g {
-        let ratio = g / f;
+    let ratio = density_ratio(count_f, pdf_f, count_g, pdf_g);
+    if ratio <= F::ONE {
         F::ONE / (F::ONE + ratio * ratio)
     } else {
-        let ratio = f / g;
-        let squared = ratio * ratio;
+        let inverse = F::ONE / ratio;
+        let squared = inverse * inverse;
         squared / (F::ONE + squared)
     }
 }
