@@ -28,6 +28,12 @@ pub enum InversionError {
     AllZero,
     /// The entries are finite but their sum overflows f64.
     SumOverflow,
+    /// The table's integral (bin size × Σ entries) underflows to 0 or overflows f64, so
+    /// `integral()` could not report it, though the normalized density may be fine.
+    IntegralNotRepresentable {
+        /// The integral as computed in f64: 0 or +∞.
+        integral: f64,
+    },
     /// A size computation (`width × height`, table lengths) overflows `usize`.
     SizeOverflow,
     /// A 2D table's length is not `width × height`.
@@ -77,6 +83,10 @@ impl fmt::Display for InversionError {
             ),
             Self::AllZero => f.write_str("every entry is zero: the density cannot be normalized"),
             Self::SumOverflow => f.write_str("the sum of the entries overflows f64"),
+            Self::IntegralNotRepresentable { integral } => write!(
+                f,
+                "the table's integral (bin size × sum of entries) is {integral} in f64: rescale the entries or the domain"
+            ),
             Self::SizeOverflow => f.write_str("the table size overflows usize"),
             Self::LengthMismatch { expected, found } => write!(
                 f,
@@ -98,3 +108,12 @@ impl fmt::Display for InversionError {
 }
 
 impl core::error::Error for InversionError {}
+
+/// The integral h·Σv, or a typed error when f64 cannot hold it.
+pub(crate) fn checked_integral(integral: f64) -> Result<f64, InversionError> {
+    if integral > 0.0 && integral.is_finite() {
+        Ok(integral)
+    } else {
+        Err(InversionError::IntegralNotRepresentable { integral })
+    }
+}

@@ -80,11 +80,12 @@ impl<F: Float> PiecewiseConstant1D<F> {
             }
             density.push(d);
         }
+        let integral = crate::error::checked_integral(sum * grid.bin_width)?;
         Ok(Self {
             cdf,
             grid,
             density,
-            integral: sum * grid.bin_width,
+            integral,
             min,
             max,
         })
@@ -304,13 +305,14 @@ impl<F: Float> PiecewiseConstant2D<F> {
             }
             density.push(d);
         }
+        let integral = crate::error::checked_integral(sum * grid_x.bin_width * grid_y.bin_width)?;
         Ok(Self {
             marginal,
             conditional,
             grid_x,
             grid_y,
             density,
-            integral: sum * grid_x.bin_width * grid_y.bin_width,
+            integral,
             min,
             max,
         })

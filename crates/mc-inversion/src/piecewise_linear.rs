@@ -74,7 +74,7 @@ impl<F: Float> PiecewiseLinear1D<F> {
             return Err(InversionError::SumOverflow);
         }
         let cdf = Cdf::new(&masses)?;
-        let integral = sum * grid.bin_width;
+        let integral = crate::error::checked_integral(sum * grid.bin_width)?;
         let normalization = grid.scale / sum;
         if !F::from_f64(widened.iter().fold(0.0f64, |m, &v| m.max(v)) * normalization).is_finite() {
             return Err(InversionError::InvalidDomain {

@@ -294,3 +294,43 @@ fn every_variant_displays() {
         }
     }
 }
+
+/// Found by fuzzing: tables whose integral h·Σv underflows or overflows f64 (shared/REFERENCE.md
+/// asks for a typed error, not a silent 0 or ∞).
+#[test]
+fn integral_not_representable() {
+    let underflow = PiecewiseConstant1D::<f64>::new(
+        &[4.26063622573e-313],
+        5.940911144672374e-212,
+        5.964208835435795e-212,
+    );
+    assert!(
+        matches!(underflow, Err(InversionError::IntegralNotRepresentable { integral }) if integral == 0.0)
+    );
+    let overflow = PiecewiseLinear1D::<f64>::new(
+        &[16256.0, 0.0, 0.0, 0.0],
+        -3.1148476585837685e307,
+        -1.0899788637011422e-175,
+    );
+    assert!(
+        matches!(overflow, Err(InversionError::IntegralNotRepresentable { integral }) if integral == f64::INFINITY)
+    );
+    let overflow_2d = mc_inversion::PiecewiseConstant2D::<f64>::new(
+        &[8064.0],
+        1,
+        1,
+        [-7.344271817183209e307, -1.8033161361681887e-130],
+        [-2.2181357552966516e130, 0.0],
+    );
+    assert!(matches!(
+        overflow_2d,
+        Err(InversionError::IntegralNotRepresentable { .. })
+    ));
+    assert!(
+        format!(
+            "{}",
+            InversionError::IntegralNotRepresentable { integral: 0.0 }
+        )
+        .contains("integral")
+    );
+}
