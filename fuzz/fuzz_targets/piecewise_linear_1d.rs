@@ -1,0 +1,38 @@
+//! `PiecewiseLinear1D::new` on arbitrary node values and domains, then its sampling on
+//! whatever it accepts.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use mc_core::Float;
+use mc_inversion::PiecewiseLinear1D;
+use montecarlo_fuzz::{Bytes, check_continuous, length, uniforms};
+
+fn run<F: Float>(bytes: &mut Bytes<'_>, raw_values: bool, raw_domain: bool) {
+    let n = length(bytes, raw_values);
+    let values: Vec<F> = (0..n).map(|_| bytes.value(raw_values)).collect();
+    let (min, max) = (bytes.end::<F>(raw_domain), bytes.end::<F>(raw_domain));
+    if let Ok(table) = PiecewiseLinear1D::new(&values, min, max) {
+        if std::env::var_os("FUZZ_DEBUG").is_some() {
+            eprintln!(
+                "PiecewiseLinear1D::<{}>::new(&{values:?}, {min:?}, {max:?})",
+                F::NAME
+            );
+        }
+        let us = uniforms::<F>(bytes);
+        check_continuous(&table, &us);
+        // Not asserted: `integral()` over- or underflows f64 for accepted tables (reported as a
+        // bug, see tests/reference_failure_modes.rs, `integral_of_an_accepted_table_is_finite_and_positive`).
+        let _ = table.integral();
+        assert_eq!(table.segment_count() + 1, values.len());
+    }
+}
+
+fuzz_target!(|data: &[u8]| {
+    let mut bytes = Bytes::new(data);
+    let flags = bytes.byte();
+    if flags & 1 == 0 {
+        run::<f32>(&mut bytes, flags & 2 != 0, flags & 4 != 0);
+    } else {
+        run::<f64>(&mut bytes, flags & 2 != 0, flags & 4 != 0);
+    }
+});
