@@ -152,24 +152,8 @@ pub fn check_continuous<F: Float, S: ContinuousSampler<F>>(s: &S, us: &[F]) {
         let c = s.cdf(x);
         assert!(c >= F::ZERO && c <= F::ONE, "cdf({x:e}) = {c:e}");
         if let Some((pu, px)) = previous {
-            // Strictly monotone in f32. In f64, mc-inversion documents a step back of one
-            // ulp on increasing linear segments; the fuzzers found more (2 ulps for Linear near
-            // u = 1, and for tables the step is amplified by the cancellation in min + (i + t)·h:
-            // 16 ulps of x for a domain [−119, 0]; both reported). So f64 tolerates 4 ulps of
-            // the domain's scale, max(|lo|, |hi|, |x|), as an absolute step.
-            let scale = lo
-                .abs()
-                .max(if hi.is_finite() { hi.abs() } else { F::ZERO })
-                .max(x.abs());
-            let tolerance = if F::MANTISSA_DIGITS == 24 {
-                F::ZERO
-            } else {
-                F::from_f64(4.0) * F::epsilon() * scale
-            };
-            assert!(
-                x >= px || px - x <= tolerance,
-                "not monotone: sample({pu:e}) = {px:e} > sample({u:e}) = {x:e}"
-            );
+            // Monotone in both precisions, down to adjacent inputs.
+            assert!(x >= px, "not monotone: sample({pu:e}) = {px:e} > sample({u:e}) = {x:e}");
         }
         previous = Some((u, x));
     }

@@ -36,8 +36,8 @@ fn uniforms<F: Float>() -> Vec<F> {
 /// The first broken invariant of a continuous sampler over `us`, if any.
 ///
 /// `step_back` is the step back that monotonicity tolerates, in ε times the scale of the
-/// domain (`max(|lo|, |x|)`): 0 for everything but the f64 linear samplers, whose docs state a
-/// step back (see [`linear_step_back`]).
+/// domain (`max(|lo|, |x|)`): 0 for every sampler today (the f64 linear samplers used to step
+/// back by a few ulps before their root was made monotone; [`step_back_rows`] keeps watch).
 fn continuous_fault<F: Float, S: ContinuousSampler<F>>(s: &S, us: &[F]) -> Option<String> {
     continuous_fault_with(s, us, 0)
 }
@@ -96,18 +96,9 @@ fn discrete_fault<F: Float, D: DiscreteSampler<F>>(d: &D, us: &[F]) -> Option<St
     None
 }
 
-/// The documented exception to monotonicity: increasing linear segments may step back by "one
-/// f64 ulp" (mc-inversion's crate docs), never in f32. The step is really up to a few ulps of
-/// the domain's scale (2 ulps for `Linear`, 16 ulps of x for a table on `[−119, 0]`: a known
-/// bug, measured by [`step_back_rows`]), so f64 tolerates 4ε·scale here.
-fn linear_step_back<F: Float>() -> u64 {
-    if F::MANTISSA_DIGITS == 53 { 4 } else { 0 }
-}
-
 /// The worst step back, in ulps of x, of the f64 linear samplers over the 10⁵ f64 values below
-/// 1 and around ½: mc-inversion documents at most 1. A known bug (reported): it fails the run
-/// only under `--strict`.
-fn step_back_rows(strict: bool, report: &mut Report) {
+/// 1 and around ½, at the inputs where the earlier root formula stepped back: must be 0.
+fn step_back_rows(report: &mut Report) {
     let worst_step = |s: &dyn ContinuousSampler<f64>, centre: f64| -> (u64, f64) {
         let mut u = centre;
         for _ in 0..50_000 {
@@ -145,12 +136,12 @@ fn step_back_rows(strict: bool, report: &mut Report) {
         report.add(
             "extreme",
             name,
-            "monotone: worst step back (ulps of x), KNOWN BUG",
+            "monotone: worst step back (ulps of x)",
             format!("{ulps}"),
-            format!("u = {at:e}; documented ≤ 1; fails only with --strict"),
-            "1",
+            format!("u = {at:e}"),
+            "0",
             100_000,
-            u64::from(strict && ulps > 1),
+            u64::from(ulps > 0),
         );
     }
 }
@@ -296,7 +287,7 @@ fn analytic<F: Float>(report: &mut Report) {
             family.try_one(
                 &format!("a {a:e}, b {b:e}"),
                 || Linear::new(a, b),
-                |s| continuous_fault_with(s, &us, linear_step_back::<F>()),
+                |s| continuous_fault_with(s, &us, 0),
             );
         }
     }
@@ -331,7 +322,7 @@ fn every_table<F: Float>(family: &mut Family, label: &str, values: &[F], us: &[F
     family.try_one(
         &format!("{label}: PiecewiseLinear1D"),
         || PiecewiseLinear1D::new(values, F::ZERO, F::ONE),
-        |s| continuous_fault_with(s, us, linear_step_back::<F>()),
+        |s| continuous_fault_with(s, us, 0),
     );
     family.try_one(
         &format!("{label}: AliasTable"),
@@ -665,9 +656,9 @@ fn directions<F: Float>(report: &mut Report) {
     );
 }
 
-/// Runs every family in f32 and f64 and appends the rows. `strict` makes the known bugs fail.
-pub fn run(quick: bool, strict: bool, report: &mut Report) {
-    step_back_rows(strict, report);
+/// Runs every family in f32 and f64 and appends the rows.
+pub fn run(quick: bool, report: &mut Report) {
+    step_back_rows(report);
     analytic::<f32>(report);
     analytic::<f64>(report);
     tables::<f32>(quick, report);

@@ -11,8 +11,6 @@
 //! - **Radical inverse** ([`qmc`]): mc-qmc's Halton bases at indices near `u64::MAX`.
 //!
 //! It prints a Markdown table of every check's worst case and exits non-zero on any violation.
-//! Rows marked KNOWN BUG measure a defect already reported against a crate (with its exact
-//! input); they fail the run only with `--strict`.
 
 mod estimators;
 mod extreme;
@@ -26,12 +24,12 @@ use std::time::Instant;
 
 use report::Report;
 
-const USAGE: &str = "usage: cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc] [--threads N] [--strict]";
+const USAGE: &str =
+    "usage: cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc] [--threads N]";
 
 /// Runs the suite; `args` are the arguments after `stress`.
 pub fn run(args: &[String]) -> ExitCode {
     let mut quick = false;
-    let mut strict = false;
     let mut only: Option<String> = None;
     let mut threads = std::thread::available_parallelism()
         .map(|n| n.get())
@@ -40,7 +38,6 @@ pub fn run(args: &[String]) -> ExitCode {
     while let Some(a) = it.next() {
         match a.as_str() {
             "--quick" => quick = true,
-            "--strict" => strict = true,
             "--only" => match it.next() {
                 Some(v)
                     if ["sweep", "warps", "extreme", "estimators", "qmc"].contains(&v.as_str()) =>
@@ -89,7 +86,7 @@ pub fn run(args: &[String]) -> ExitCode {
     };
     part("sweep", &mut report, &|r| sweep::run(&plan, threads, r));
     part("warps", &mut report, &|r| warps::run(quick, threads, r));
-    part("extreme", &mut report, &|r| extreme::run(quick, strict, r));
+    part("extreme", &mut report, &|r| extreme::run(quick, r));
     part("estimators", &mut report, &|r| {
         estimators::run(quick, threads, r)
     });
