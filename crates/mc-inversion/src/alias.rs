@@ -27,8 +27,9 @@ struct Slot {
 /// - A zero-weight outcome is never returned, at `u = F::ONE_MINUS_EPSILON` included: its own
 ///   slot has `τ = 0` and every alias points at a positive-weight outcome.
 /// - invert: a `u` that samples `i` (the smallest in its own slot if it has one, else at the
-///   start of a slot that aliases to it); NaN for an outcome that cannot be sampled (zero
-///   weight or out of range). It is not monotone: an alias table does not preserve
+///   start of a slot that aliases to it); NaN for an outcome that no `u` of `F` samples: zero
+///   weight, out of range, or a probability so far below the resolution of `F`'s uniforms
+///   (about n·2⁻²⁴ in f32) that its share of the slot rounds away. It is not monotone: an alias table does not preserve
 ///   stratification, use [`crate::PiecewiseConstant1D`]'s [`DiscreteSampler`] for that.
 ///
 /// ```
