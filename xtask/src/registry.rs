@@ -135,6 +135,26 @@ pub const ENTRIES: &[Entry] = &[
             p("scramble", " none|permute|owen", true),
         ],
     },
+    Entry {
+        name: "owen-sobol",
+        params: &[p("dims", " D", false)],
+    },
+    Entry {
+        name: "kronecker",
+        params: &[p("dims", " D", false)],
+    },
+    Entry {
+        name: "stratified",
+        params: &[p("strata", " N", false), p("dims", " 1|2", true)],
+    },
+    Entry {
+        name: "latin-hypercube",
+        params: &[p("points", " N", false), p("dims", " D", false)],
+    },
+    Entry {
+        name: "independent",
+        params: &[p("dims", " D", false)],
+    },
 ];
 
 /// A point set's point `index` in `dims` dimensions, or the reason it has none.
@@ -365,6 +385,71 @@ pub fn build_seeded<F: CliFloat>(
                 };
                 let set = mc_qmc::Halton::new(scramble, seed);
                 Arc::new(move |i| point_of::<F, _>(&set, i, dims))
+            };
+            let sampler = DynSampler::new(
+                0,
+                |_| Point::Many(Vec::new()),
+                move |x| match x {
+                    Point::Many(v)
+                        if v.len() == dims && v.iter().all(|c| *c >= F::ZERO && *c < F::ONE) =>
+                    {
+                        F::ONE
+                    }
+                    _ => F::ZERO,
+                },
+            );
+            Built {
+                sampler,
+                cdf: None,
+                pmf: None,
+                points: Some(points),
+            }
+        }
+        "owen-sobol" | "kronecker" | "stratified" | "latin-hypercube" | "independent" => {
+            let to_u32 = |n: usize, what: &str| {
+                u32::try_from(n).map_err(|_| format!("--{what}: {n} is more than 2³² − 1"))
+            };
+            let (dims, points): (usize, PointsFn<F>) = match name {
+                "owen-sobol" => {
+                    let dims = count(params, "dims")?;
+                    let set = mc_qmc::OwenSobol::new(seed);
+                    (dims, Arc::new(move |i| point_of::<F, _>(&set, i, dims)))
+                }
+                "kronecker" => {
+                    let dims = count(params, "dims")?;
+                    let set = mc_qmc::Kronecker::roberts(to_u32(dims, "dims")?, seed)
+                        .map_err(|e| format!("--dims: {e}"))?;
+                    (dims, Arc::new(move |i| point_of::<F, _>(&set, i, dims)))
+                }
+                "stratified" => {
+                    let strata = to_u32(count(params, "strata")?, "strata")?;
+                    let dims = if params.contains_key("dims") {
+                        count(params, "dims")?
+                    } else {
+                        1
+                    };
+                    let set = match dims {
+                        1 => mc_qmc::Stratified::new_1d(strata, seed),
+                        2 => mc_qmc::Stratified::new_2d(strata, strata, seed),
+                        _ => return Err(format!("--dims: {dims} is not 1 or 2")),
+                    }
+                    .map_err(|e| format!("--strata: {e}"))?;
+                    (dims, Arc::new(move |i| point_of::<F, _>(&set, i, dims)))
+                }
+                "latin-hypercube" => {
+                    let dims = count(params, "dims")?;
+                    let set = mc_qmc::LatinHypercube::new(
+                        to_u32(count(params, "points")?, "points")?,
+                        seed,
+                    )
+                    .map_err(|e| format!("--points: {e}"))?;
+                    (dims, Arc::new(move |i| point_of::<F, _>(&set, i, dims)))
+                }
+                _ => {
+                    let dims = count(params, "dims")?;
+                    let set = mc_qmc::Independent::new(seed);
+                    (dims, Arc::new(move |i| point_of::<F, _>(&set, i, dims)))
+                }
             };
             let sampler = DynSampler::new(
                 0,

@@ -56,6 +56,15 @@ impl Sizes {
     }
 }
 
+/// A randomized point set's validation row: its name, parameters, dimension count, and the
+/// number of points when the index must be drawn at random.
+type PointSetRow = (
+    &'static str,
+    &'static [(&'static str, &'static str)],
+    usize,
+    Option<u64>,
+);
+
 fn params(pairs: &[(&str, &str)]) -> Params {
     pairs
         .iter()
@@ -328,19 +337,33 @@ pub fn samplers<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
     // Randomized QMC: over many seeds, one point of a scrambled sequence is uniform.
     // Each "sample" is a fresh seed (72 random bits from three uniforms); the row tests
     // coordinate 3 of point 5 by KS, and coordinates (0, 1) of point 3 by χ² on [0,1]².
-    for (name, scramble) in [
-        ("sobol", "xor"),
-        ("sobol", "owen"),
-        ("halton", "permute"),
-        ("halton", "owen"),
-    ] {
+    // (name, parameters, dimensions, points): sets whose point i sits in stratum i (stratified,
+    // Latin hypercube) draw the index at random from the seed too, which makes it uniform.
+    let point_sets: [PointSetRow; 9] = [
+        ("sobol", &[("dims", "4"), ("scramble", "xor")], 4, None),
+        ("sobol", &[("dims", "4"), ("scramble", "owen")], 4, None),
+        ("halton", &[("dims", "4"), ("scramble", "permute")], 4, None),
+        ("halton", &[("dims", "4"), ("scramble", "owen")], 4, None),
+        ("owen-sobol", &[("dims", "4")], 4, None),
+        ("kronecker", &[("dims", "4")], 4, None),
+        ("stratified", &[("strata", "8"), ("dims", "2")], 2, Some(64)),
+        (
+            "latin-hypercube",
+            &[("points", "16"), ("dims", "4")],
+            4,
+            Some(16),
+        ),
+        ("independent", &[("dims", "4")], 4, None),
+    ];
+    for (name, pairs, dimensions, points) in point_sets {
         for two_d in [false, true] {
-            let pairs = [("dims", "4"), ("scramble", scramble)];
-            let p = params(&pairs);
+            let p = params(pairs);
+            let scramble = describe(pairs);
+            let last = (dimensions - 1).min(3);
             let (index, dims) = if two_d {
                 (3u64, [0usize, 1])
             } else {
-                (5u64, [3, 3])
+                (5u64, [last, last])
             };
             let name_owned = name.to_string();
             let sampler = DynSampler::new(
@@ -349,6 +372,7 @@ pub fn samplers<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
                     let seed = u.iter().fold(0u64, |acc, &v| {
                         (acc << 24) ^ (v.into_f64() * 16_777_216.0) as u64
                     });
+                    let index = points.map_or(index, |n| mc_rng::mix64(seed) % n);
                     let point = build_seeded::<F>(&name_owned, &p, seed)
                         .ok()
                         .and_then(|b| b.points)
@@ -384,8 +408,17 @@ pub fn samplers<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
             out.push(Case {
                 name: name.into(),
                 params: format!(
-                    "scramble={scramble} point {index} dim {}",
-                    if two_d { "0,1" } else { "3" }
+                    "{scramble} point {} dim {}",
+                    if points.is_some() {
+                        "random".to_string()
+                    } else {
+                        index.to_string()
+                    },
+                    if two_d {
+                        "0,1".to_string()
+                    } else {
+                        last.to_string()
+                    }
                 ),
                 sampler,
                 checks: vec![(check, s.qmc_seeds)],
