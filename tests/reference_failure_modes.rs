@@ -2,8 +2,8 @@
 //! `shared/REFERENCE.md` ("Failure modes seen in the reference systems"), through the facade.
 //!
 //! Each test's first comment line names the failure mode and the reference system it comes
-//! from. Tests marked `#[ignore = "bug: …"]` reproduce defects found by the stress suite or the
-//! fuzzers that the owning crate has not fixed yet; run them with `--ignored`.
+//! from; the tests marked (Fuzz) or (Stress) pin defects the fuzzers and the stress suite found
+//! in this workspace, all fixed.
 //!
 //! Every comparison is written `err <= tol`, so that NaN fails.
 
