@@ -26,7 +26,12 @@ pub trait Estimator<F: Float> {
     }
 }
 
-fn check_bounds<F: Float>(dimension: usize, lower: F, upper: F) -> Result<(), EstimateError> {
+/// Errors unless `lower ≤ upper`, both finite and their difference finite.
+pub(crate) fn check_bounds<F: Float>(
+    dimension: usize,
+    lower: F,
+    upper: F,
+) -> Result<(), EstimateError> {
     if !(lower.is_finite() && upper.is_finite() && (upper - lower).is_finite()) {
         return Err(EstimateError::NonFiniteDomain { dimension });
     }

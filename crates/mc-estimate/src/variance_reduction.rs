@@ -2,6 +2,7 @@
 
 use mc_core::{Float, UniformSource};
 
+use crate::estimator::check_bounds;
 use crate::{Accumulator, CovarianceAccumulator, Estimate, EstimateError, Estimator};
 
 /// `(stratum + u)/strata`, clamped below 1 (pbrt's jitter can round to exactly 1.0).
@@ -41,12 +42,7 @@ impl<F: Float, I: FnMut(F) -> F> StratifiedInterval<F, I> {
         samples_per_stratum: u64,
         integrand: I,
     ) -> Result<Self, EstimateError> {
-        if !(a.is_finite() && b.is_finite() && (b - a).is_finite()) {
-            return Err(EstimateError::NonFiniteDomain { dimension: 0 });
-        }
-        if a > b {
-            return Err(EstimateError::InvertedDomain { dimension: 0 });
-        }
+        check_bounds(0, a, b)?;
         if strata == 0 {
             return Err(EstimateError::ZeroCount { what: "strata" });
         }
@@ -119,12 +115,7 @@ impl<F: Float, I: FnMut(&[F; D]) -> F, const D: usize> Antithetic<F, I, D> {
         let mut volume = 1.0;
         for dimension in 0..D {
             let (a, b) = (lower[dimension], upper[dimension]);
-            if !(a.is_finite() && b.is_finite() && (b - a).is_finite()) {
-                return Err(EstimateError::NonFiniteDomain { dimension });
-            }
-            if a > b {
-                return Err(EstimateError::InvertedDomain { dimension });
-            }
+            check_bounds(dimension, a, b)?;
             volume *= (b - a).into_f64();
         }
         if D == 0 {
@@ -194,12 +185,7 @@ impl<F: Float, I: FnMut(F) -> F, C: FnMut(F) -> F> ControlVariate<F, I, C> {
         control: C,
         control_integral: f64,
     ) -> Result<Self, EstimateError> {
-        if !(a.is_finite() && b.is_finite() && (b - a).is_finite()) {
-            return Err(EstimateError::NonFiniteDomain { dimension: 0 });
-        }
-        if a > b {
-            return Err(EstimateError::InvertedDomain { dimension: 0 });
-        }
+        check_bounds(0, a, b)?;
         if !control_integral.is_finite() {
             return Err(EstimateError::NonFiniteControlMean);
         }
