@@ -1,6 +1,6 @@
 //! Estimator torture: mc-estimate's `Accumulator` on the inputs that broke Cuba and Mitsuba 2.
 //!
-//! - Data offset by 10¹² (Cuba's E[x²] − E[x]² goes negative at 10⁸): variance and mean
+//! - Data offset by 10¹² (Cuba's E\[x²\] − E\[x\]² goes negative at 10⁸): variance and mean
 //!   against an exact two-pass reference on the exact deviations.
 //! - 10⁹ samples of one constant into one accumulator (10⁸ in `--quick`): the mean is the
 //!   constant exactly and the variance exactly 0; 10⁹ f32 uniforms `k·2⁻²⁴` into one
