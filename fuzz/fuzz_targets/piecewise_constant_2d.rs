@@ -54,9 +54,9 @@ fn run<F: Float>(bytes: &mut Bytes<'_>, raw_values: bool, raw_domain: bool) {
             assert_uniform("invert(sample(u))[1]", back[1]);
         }
     }
-    // Not asserted: `integral()` over- or underflows f64 for accepted tables (reported as a
-    // bug, see tests/reference_failure_modes.rs, `integral_of_an_accepted_table_is_finite_and_positive`).
-    let _ = map.integral();
+    // An accepted table's integral is representable (else IntegralNotRepresentable).
+    let integral = map.integral();
+    assert!(integral > 0.0 && integral.is_finite(), "integral {integral:e}");
 }
 
 fuzz_target!(|data: &[u8]| {

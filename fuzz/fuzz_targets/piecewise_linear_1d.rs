@@ -20,9 +20,9 @@ fn run<F: Float>(bytes: &mut Bytes<'_>, raw_values: bool, raw_domain: bool) {
         }
         let us = uniforms::<F>(bytes);
         check_continuous(&table, &us);
-        // Not asserted: `integral()` over- or underflows f64 for accepted tables (reported as a
-        // bug, see tests/reference_failure_modes.rs, `integral_of_an_accepted_table_is_finite_and_positive`).
-        let _ = table.integral();
+        // An accepted table's integral is representable (else IntegralNotRepresentable).
+        let integral = table.integral();
+        assert!(integral > 0.0 && integral.is_finite(), "integral {integral:e}");
         assert_eq!(table.segment_count() + 1, values.len());
     }
 }
