@@ -41,6 +41,26 @@ pub(crate) fn check_bounds<F: Float>(
     Ok(())
 }
 
+/// V = Π (upperᵢ − lowerᵢ) in f64, after checking every dimension's bounds; errors for zero
+/// dimensions and for a volume that overflows.
+pub(crate) fn box_volume<F: Float, const D: usize>(
+    lower: &[F; D],
+    upper: &[F; D],
+) -> Result<f64, EstimateError> {
+    if D == 0 {
+        return Err(EstimateError::ZeroCount { what: "dimensions" });
+    }
+    let mut volume = 1.0f64;
+    for dimension in 0..D {
+        check_bounds(dimension, lower[dimension], upper[dimension])?;
+        volume *= (upper[dimension] - lower[dimension]).into_f64();
+    }
+    if !volume.is_finite() {
+        return Err(EstimateError::NonFiniteDomain { dimension: 0 });
+    }
+    Ok(volume)
+}
+
 /// `lower + width·u`, kept inside `[lower, upper)` against rounding (or `lower` when the
 /// interval is a point).
 #[inline]
@@ -129,17 +149,7 @@ pub struct UniformBox<F, I, const D: usize> {
 impl<F: Float, I: FnMut(&[F; D]) -> F, const D: usize> UniformBox<F, I, D> {
     /// The estimator of ∫ f over Π [lowerᵢ, upperᵢ]. Errors name the offending dimension.
     pub fn new(lower: [F; D], upper: [F; D], integrand: I) -> Result<Self, EstimateError> {
-        if D == 0 {
-            return Err(EstimateError::ZeroCount { what: "dimensions" });
-        }
-        let mut volume = 1.0f64;
-        for dimension in 0..D {
-            check_bounds(dimension, lower[dimension], upper[dimension])?;
-            volume *= (upper[dimension] - lower[dimension]).into_f64();
-        }
-        if !volume.is_finite() {
-            return Err(EstimateError::NonFiniteDomain { dimension: 0 });
-        }
+        let volume = box_volume(&lower, &upper)?;
         let width = core::array::from_fn(|i| upper[i] - lower[i]);
         Ok(Self {
             lower,

@@ -2,7 +2,7 @@
 
 use mc_core::{Float, UniformSource};
 
-use crate::estimator::check_bounds;
+use crate::estimator::{box_volume, check_bounds};
 use crate::{Accumulator, CovarianceAccumulator, Estimate, EstimateError, Estimator};
 
 /// `(stratum + u)/strata`, clamped below 1 (pbrt's jitter can round to exactly 1.0).
@@ -112,15 +112,7 @@ pub struct Antithetic<F, I, const D: usize> {
 impl<F: Float, I: FnMut(&[F; D]) -> F, const D: usize> Antithetic<F, I, D> {
     /// The antithetic estimator of ∫ f over Π [lowerᵢ, upperᵢ].
     pub fn new(lower: [F; D], upper: [F; D], integrand: I) -> Result<Self, EstimateError> {
-        let mut volume = 1.0;
-        for dimension in 0..D {
-            let (a, b) = (lower[dimension], upper[dimension]);
-            check_bounds(dimension, a, b)?;
-            volume *= (b - a).into_f64();
-        }
-        if D == 0 {
-            return Err(EstimateError::ZeroCount { what: "dimensions" });
-        }
+        let volume = box_volume(&lower, &upper)?;
         Ok(Self {
             lower,
             width: core::array::from_fn(|i| upper[i] - lower[i]),
