@@ -30,7 +30,7 @@ mod vector;
 
 pub use float::Float;
 pub use safe::{safe_acos, safe_asin, safe_sqrt};
-pub use sampler::{Sampler, UniformSource};
+pub use sampler::{Sampler, SliceLengthMismatch, UniformSource};
 pub use vector::{Vector2, Vector3};
 
 /// Re-exported so that downstream crates name one glam version.

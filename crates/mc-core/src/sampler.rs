@@ -38,7 +38,63 @@ pub trait Sampler<F: Float> {
         let x = self.sample(u);
         (x, self.pdf(x))
     }
+
+    /// The batch form of [`Sampler::sample`]: `out[i] = sample(uniforms[i])` for every `i`.
+    ///
+    /// The default is that loop; samplers override it where the batch is faster (a loop the
+    /// compiler vectorizes, tables hoisted out). Every override returns the same values as the
+    /// scalar path, bit for bit.
+    ///
+    /// # Errors
+    /// [`SliceLengthMismatch`] if the two slices differ in length; `out` is then untouched.
+    #[inline]
+    fn sample_slice(
+        &self,
+        uniforms: &[Self::Uniform],
+        out: &mut [Self::Point],
+    ) -> Result<(), SliceLengthMismatch> {
+        SliceLengthMismatch::check(uniforms.len(), out.len())?;
+        for (x, &u) in out.iter_mut().zip(uniforms) {
+            *x = self.sample(u);
+        }
+        Ok(())
+    }
 }
+
+/// A batch call ([`Sampler::sample_slice`]) was given an output slice whose length differs from
+/// the input's. Valid: `outputs == inputs`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct SliceLengthMismatch {
+    /// The length of the input slice (uniforms).
+    pub inputs: usize,
+    /// The length of the output slice.
+    pub outputs: usize,
+}
+
+impl SliceLengthMismatch {
+    /// `Ok` when `inputs == outputs`, else the error carrying both lengths.
+    #[inline]
+    pub fn check(inputs: usize, outputs: usize) -> Result<(), Self> {
+        if inputs == outputs {
+            Ok(())
+        } else {
+            Err(Self { inputs, outputs })
+        }
+    }
+}
+
+impl core::fmt::Display for SliceLengthMismatch {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(
+            f,
+            "the output slice has {} elements but the input has {}: they must be equal",
+            self.outputs, self.inputs
+        )
+    }
+}
+
+impl core::error::Error for SliceLengthMismatch {}
 
 /// A source of canonical uniforms in `[0, 1)`, consumed one sample (one path, one estimate
 /// term) at a time. Dimensions restart at 0 on each [`UniformSource::start_sample`].
