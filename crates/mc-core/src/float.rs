@@ -2,6 +2,7 @@ use core::fmt::{Debug, Display, LowerExp};
 use core::iter::Sum;
 use core::ops::{AddAssign, DivAssign, MulAssign, SubAssign};
 
+use crate::kernels;
 use crate::sealed::Sealed;
 use crate::vector::{Vector2, Vector3};
 
@@ -90,6 +91,22 @@ pub trait Float:
     /// The next representable value towards −∞ (NaN stays NaN, −∞ stays −∞).
     fn next_down(self) -> Self;
 
+    /// [`crate::kernels::ln_1p`] for this type.
+    #[doc(hidden)]
+    fn kernel_ln_1p(self) -> Self;
+    /// [`crate::kernels::ln`] for this type.
+    #[doc(hidden)]
+    fn kernel_ln(self) -> Self;
+    /// [`crate::kernels::exp`] for this type.
+    #[doc(hidden)]
+    fn kernel_exp(self) -> Self;
+    /// [`crate::kernels::exp_m1`] for this type.
+    #[doc(hidden)]
+    fn kernel_exp_m1(self) -> Self;
+    /// [`crate::kernels::sin_cos_turns`] for this type.
+    #[doc(hidden)]
+    fn kernel_sin_cos_turns(self) -> (Self, Self);
+
     /// `min(self, ONE_MINUS_EPSILON)`: keeps a computed uniform strictly below 1.
     /// NaN propagates.
     #[inline]
@@ -103,8 +120,30 @@ pub trait Float:
 }
 
 macro_rules! impl_float {
-    ($t:ident, $bits:ty, $signed:ty, $vec2:ty, $vec3:ty, $digits:expr) => {
+    ($t:ident, $bits:ty, $signed:ty, $vec2:ty, $vec3:ty, $digits:expr,
+     $ln_1p:path, $ln:path, $exp:path, $exp_m1:path, $sin_cos_turns:path) => {
         impl Float for $t {
+            #[inline(always)]
+            fn kernel_ln_1p(self) -> Self {
+                $ln_1p(self)
+            }
+            #[inline(always)]
+            fn kernel_ln(self) -> Self {
+                $ln(self)
+            }
+            #[inline(always)]
+            fn kernel_exp(self) -> Self {
+                $exp(self)
+            }
+            #[inline(always)]
+            fn kernel_exp_m1(self) -> Self {
+                $exp_m1(self)
+            }
+            #[inline(always)]
+            fn kernel_sin_cos_turns(self) -> (Self, Self) {
+                $sin_cos_turns(self)
+            }
+
             type Vec2 = $vec2;
             type Vec3 = $vec3;
 
@@ -177,8 +216,32 @@ macro_rules! impl_float {
     };
 }
 
-impl_float!(f32, u32, i32, glam::Vec2, glam::Vec3, 24);
-impl_float!(f64, u64, i64, glam::DVec2, glam::DVec3, 53);
+impl_float!(
+    f32,
+    u32,
+    i32,
+    glam::Vec2,
+    glam::Vec3,
+    24,
+    kernels::ln_1p_f32,
+    kernels::ln_f32,
+    kernels::exp_f32,
+    kernels::exp_m1_f32,
+    kernels::sin_cos_turns_f32
+);
+impl_float!(
+    f64,
+    u64,
+    i64,
+    glam::DVec2,
+    glam::DVec3,
+    53,
+    kernels::ln_1p_f64,
+    kernels::ln_f64,
+    kernels::exp_f64,
+    kernels::exp_m1_f64,
+    kernels::sin_cos_turns_f64
+);
 
 #[cfg(test)]
 mod tests {

@@ -6,6 +6,7 @@
 //! - Exact canonical uniforms from random bits: [`Float::from_canonical_u32`],
 //!   [`Float::from_canonical_u64`], always in `[0, 1)`.
 //! - Safe math with a stated NaN policy: [`safe_sqrt`], [`safe_asin`], [`safe_acos`].
+//! - Math kernels with verified error bounds, fast and vectorizable: [`kernels`].
 //! - Distances in ulps for tests: [`ulp`].
 //! - The interfaces the crates meet at: [`Sampler`] (uniforms → distribution, with pdf and
 //!   inverse) and [`UniformSource`] (where the uniforms come from).
@@ -23,6 +24,7 @@
 extern crate std;
 
 mod float;
+pub mod kernels;
 mod safe;
 mod sampler;
 pub mod ulp;
