@@ -124,7 +124,7 @@ const EXPM1_F32: [f64; 7] = [
 /// `S(z)` with `sin(πf/2) = f·S(f²)`, `z = f² ∈ [0, 1/4]`; error 4.9·10⁻¹⁷ relative (the
 /// rounding of π/2 itself).
 const SIN_F64: [f64; 8] = [
-    1.5707963267948966,
+    core::f64::consts::FRAC_PI_2,
     -0.6459640975062463,
     0.07969262624616692,
     -0.004681754135314827,
@@ -145,6 +145,7 @@ const COS_F64: [f64; 8] = [
     -6.321256869628588e-09,
 ];
 /// `S` for results rounded to f32; error 4.7·10⁻¹⁵.
+#[allow(clippy::approx_constant)] // a fitted coefficient, not π/2
 const SIN_F32: [f64; 6] = [
     1.57079632679489,
     -0.645964097504309,
@@ -283,6 +284,7 @@ fn power_of_two(k: i64) -> f64 {
     f64::from_bits(((k + 1023) as u64) << 52)
 }
 
+#[allow(clippy::manual_clamp)] // f64::clamp would not let NaN through as NaN here either, but spell it out
 #[inline(always)]
 fn clamp_exponent_argument(x: f64) -> f64 {
     // Beyond these, eˣ is 0 or ∞ in f64; NaN passes through.
