@@ -284,17 +284,10 @@ fn power_of_two(k: i64) -> f64 {
     f64::from_bits(((k + 1023) as u64) << 52)
 }
 
-#[allow(clippy::manual_clamp)] // f64::clamp would not let NaN through as NaN here either, but spell it out
 #[inline(always)]
 fn clamp_exponent_argument(x: f64) -> f64 {
-    // Beyond these, eˣ is 0 or ∞ in f64; NaN passes through.
-    if x > 710.0 {
-        710.0
-    } else if x < -746.0 {
-        -746.0
-    } else {
-        x
-    }
+    // Beyond these, eˣ is 0 or ∞ in f64; NaN stays NaN.
+    x.clamp(-746.0, 710.0)
 }
 
 #[inline(always)]
