@@ -1,6 +1,6 @@
 //! Warps from the unit square to the unit disk.
 
-use mc_core::{Float, Sampler, Vector2};
+use mc_core::{Float, Sampler, Vector2, kernels};
 
 use crate::clamp_uniform;
 use crate::spherical::phi_xy;
@@ -21,28 +21,37 @@ fn distance_to_edge<F: Float>(u: F) -> F {
 
 /// Shirley–Chiu: a = 2u₀ − 1, b = 2u₁ − 1; for |a| ≥ |b| the point is a·(cos φ, sin φ) with
 /// φ = (π/4)(b/a), otherwise b·(cos φ, sin φ) with φ = π/2 − (π/4)(a/b); (0, 0) ↦ origin.
+///
+/// (π/4)·t is 2π·(t/8) and t/8 is exact, so the angle is never rounded: (sin, cos) come from
+/// [`kernels::sin_cos_turns`]`(t/8)`, swapped for π/2 − (π/4)t. Branch-free, so a loop over
+/// it vectorizes.
 #[inline]
 pub(crate) fn concentric_sample<F: Float>(u: [F; 2]) -> ConcentricPoint<F> {
     let a = F::TWO * u[0] - F::ONE;
     let b = F::TWO * u[1] - F::ONE;
-    if a == F::ZERO && b == F::ZERO {
-        return ConcentricPoint {
-            x: F::ZERO,
-            y: F::ZERO,
-            one_minus_r: F::ONE,
-        };
-    }
     // |a| ≥ |b| decided exactly, on the distances to the square's edge (the rounded a and b can
     // tie when they should not, e.g. u = (tiny, 0)).
     let (m0, m1) = (distance_to_edge(u[0]), distance_to_edge(u[1]));
-    let (radius, angle, one_minus_r) = if m0 <= m1 {
-        (a, F::FRAC_PI_4 * (b / a), F::TWO * m0)
+    let a_dominates = m0 <= m1;
+    let (radius, numerator, one_minus_r) = if a_dominates {
+        (a, b, F::TWO * m0)
     } else {
-        (b, F::FRAC_PI_2 - F::FRAC_PI_4 * (a / b), F::TWO * m1)
+        (b, a, F::TWO * m1)
+    };
+    // The radius is 0 only at the centre u = (½, ½), where the ratio is taken as 0.
+    let ratio = if radius == F::ZERO {
+        F::ZERO
+    } else {
+        numerator / radius
+    };
+    let (sin_t, cos_t) = kernels::sin_cos_turns(ratio * F::from_f64(0.125));
+    let (sin_phi, cos_phi) = if a_dominates {
+        (sin_t, cos_t)
+    } else {
+        (cos_t, sin_t)
     };
     // |radius| recomputed from the exact 1 − r, so that x, y and 1 − r agree.
     let signed_r = (F::ONE - one_minus_r).copysign(radius);
-    let (sin_phi, cos_phi) = angle.sin_cos();
     ConcentricPoint {
         x: signed_r * cos_phi,
         y: signed_r * sin_phi,
@@ -176,7 +185,7 @@ impl<F: Float> Sampler<F> for PolarDisk {
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec2 {
         let r = u[0].sqrt();
-        let (sin_phi, cos_phi) = (F::TWO_PI * u[1]).sin_cos();
+        let (sin_phi, cos_phi) = kernels::sin_cos_turns(u[1]);
         F::Vec2::new(r * cos_phi, r * sin_phi)
     }
 

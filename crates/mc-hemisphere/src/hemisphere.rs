@@ -1,6 +1,6 @@
 //! Warps from the unit square to the hemisphere z ≥ 0.
 
-use mc_core::{Float, Sampler, Vector3, safe_sqrt};
+use mc_core::{Float, Sampler, Vector3, kernels, safe_sqrt};
 
 use crate::clamp_uniform;
 use crate::disk::{concentric_invert, concentric_sample};
@@ -8,11 +8,12 @@ use crate::error::WarpError;
 use crate::spherical::{one_minus_cos_theta, phi_xy};
 
 /// The direction with 1 − cos θ = `w` (in `[0, 2]`) and azimuth 2πu₁, with
-/// sin θ = √(w(2 − w)): no √(1 − cos²θ) cancellation.
+/// sin θ = √(w(2 − w)): no √(1 − cos²θ) cancellation; (sin, cos) of 2πu₁ by
+/// [`kernels::sin_cos_turns`], whose reduction in turns is exact.
 #[inline]
 pub(crate) fn direction_from_one_minus_cos<F: Float>(w: F, u1: F) -> F::Vec3 {
     let sin_theta = safe_sqrt(w * (F::TWO - w));
-    let (sin_phi, cos_phi) = (F::TWO_PI * u1).sin_cos();
+    let (sin_phi, cos_phi) = kernels::sin_cos_turns(u1);
     F::Vec3::new(sin_theta * cos_phi, sin_theta * sin_phi, F::ONE - w)
 }
 
@@ -207,9 +208,9 @@ impl<F: Float> CosinePowerLobe<F> {
     fn ln_cos_theta(w: F::Vec3) -> F {
         let z = w.z();
         if z > F::HALF {
-            (-one_minus_cos_theta(w)).ln_1p()
+            kernels::ln_1p(-one_minus_cos_theta(w))
         } else {
-            z.ln()
+            kernels::ln(z)
         }
     }
 }
@@ -235,13 +236,13 @@ impl<F: Float> Sampler<F> for CosinePowerLobe<F> {
         if z == F::ZERO {
             return F::ZERO;
         }
-        self.normalization * (self.exponent * Self::ln_cos_theta(w)).exp()
+        self.normalization * kernels::exp(self.exponent * Self::ln_cos_theta(w))
     }
 
     #[inline]
     fn invert(&self, w: F::Vec3) -> [F; 2] {
         let u0 = if w.z() > F::ZERO {
-            -((self.exponent + F::ONE) * Self::ln_cos_theta(w)).exp_m1()
+            -kernels::exp_m1((self.exponent + F::ONE) * Self::ln_cos_theta(w))
         } else {
             F::ONE
         };
@@ -250,11 +251,11 @@ impl<F: Float> Sampler<F> for CosinePowerLobe<F> {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
-        let t = (-u[0]).ln_1p() / (self.exponent + F::ONE);
-        let one_minus_cos = -t.exp_m1();
+        let t = kernels::ln_1p(-u[0]) / (self.exponent + F::ONE);
+        let one_minus_cos = -kernels::exp_m1(t);
         let w = direction_from_one_minus_cos(one_minus_cos, u[1]);
         // cos θ from eᵗ rather than 1 − (1 − cos θ): the same within an ulp, and exact in ratio.
-        let w = F::Vec3::new(w.x(), w.y(), t.exp());
-        (w, self.normalization * (self.exponent * t).exp())
+        let w = F::Vec3::new(w.x(), w.y(), kernels::exp(t));
+        (w, self.normalization * kernels::exp(self.exponent * t))
     }
 }

@@ -1,7 +1,7 @@
 //! Samplers with closed-form inverse CDFs: [`Exponential`], [`TruncatedExponential`],
 //! [`Linear`] and [`Tent`]. None allocates.
 
-use mc_core::{Float, Sampler};
+use mc_core::{Float, Sampler, kernels};
 
 use crate::math::{self, below_one, clamp};
 use crate::{ContinuousSampler, InversionError};
@@ -111,13 +111,13 @@ impl<F: Float> Sampler<F> for Exponential<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
-        -(-u).ln_1p() / self.rate
+        -kernels::ln_1p(-u) / self.rate
     }
 
     #[inline]
     fn pdf(&self, x: F) -> F {
         if x >= F::ZERO && x.is_finite() {
-            self.rate * (-self.rate * x).exp()
+            self.rate * kernels::exp(-self.rate * x)
         } else {
             F::ZERO
         }
@@ -133,7 +133,7 @@ impl<F: Float> ContinuousSampler<F> for Exponential<F> {
     #[inline]
     fn cdf(&self, x: F) -> F {
         if x > F::ZERO {
-            -(-self.rate * x).exp_m1()
+            -kernels::exp_m1(-self.rate * x)
         } else if x.is_nan() {
             x
         } else {

@@ -1,5 +1,5 @@
-//! f64 math through libm (num-traits), never `std`'s inherent methods, so that results are
-//! identical with and without `std`.
+//! f64 math through mc-core's kernels (and libm's correctly rounded `sqrt`), never `std`'s
+//! inherent methods, so that results are identical with and without `std`.
 
 #[inline(always)]
 pub(crate) fn sqrt(x: f64) -> f64 {
@@ -7,15 +7,15 @@ pub(crate) fn sqrt(x: f64) -> f64 {
 }
 #[inline(always)]
 pub(crate) fn exp(x: f64) -> f64 {
-    num_traits::Float::exp(x)
+    mc_core::kernels::exp_f64(x)
 }
 #[inline(always)]
 pub(crate) fn exp_m1(x: f64) -> f64 {
-    num_traits::Float::exp_m1(x)
+    mc_core::kernels::exp_m1_f64(x)
 }
 #[inline(always)]
 pub(crate) fn ln_1p(x: f64) -> f64 {
-    num_traits::Float::ln_1p(x)
+    mc_core::kernels::ln_1p_f64(x)
 }
 
 /// `min(x, 1 − 2⁻⁵³)`; NaN propagates.
