@@ -3,6 +3,9 @@
 //! f32 values are widened to f64 on both sides, as the estimators do.
 //!
 //! Run: `cargo bench -p montecarlo-benches --bench accumulator`. Report ours/peer per value.
+//!
+//! IDs: `ours_push_*` and `ours_extend_from_slice_*` are each timed against `plain_sum_*` of
+//! the same precision (`cargo xtask bench --peers` pairs them).
 
 use std::hint::black_box;
 
@@ -16,7 +19,7 @@ macro_rules! accumulate_for {
     ($group:expr, $f:ty) => {{
         let mut rng = Pcg32::new(42, 54);
         let values: Vec<$f> = (0..VALUES).map(|_| rng.uniform::<$f>()).collect();
-        $group.bench_function(concat!("accumulator_push_", stringify!($f)), |b| {
+        $group.bench_function(concat!("ours_push_", stringify!($f)), |b| {
             b.iter(|| {
                 let mut accumulator = Accumulator::new();
                 for &x in black_box(&values) {
@@ -27,7 +30,7 @@ macro_rules! accumulate_for {
         });
         let widened: Vec<f64> = values.iter().map(|&x| f64::from(x)).collect();
         $group.bench_function(
-            concat!("accumulator_extend_from_slice_", stringify!($f)),
+            concat!("ours_extend_from_slice_", stringify!($f)),
             |b| {
                 b.iter(|| {
                     let mut accumulator = Accumulator::new();

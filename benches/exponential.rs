@@ -3,8 +3,11 @@
 //! `rand_pcg::Pcg32` through the ziggurat, scalar and filling a slice.
 //! Run: `cargo bench -p montecarlo-benches --bench exponential`. Report ours/peer per sample.
 //!
-//! mc-inversion has no `sample_slice`, so the batch form here is the obvious loop over the
-//! scalar sampler: fill the slice with uniforms, then map each one in place.
+//! The batch form is our best batch path: fill a slice with uniforms, then map it with
+//! `Sampler::sample_slice`. The peer fills its slice one ziggurat draw at a time.
+//!
+//! IDs: `ours_*` is timed against the peer ID of the same precision in the same group
+//! (`cargo xtask bench --peers` pairs them).
 
 use std::hint::black_box;
 
@@ -88,12 +91,12 @@ macro_rules! batch_pair {
         $group.bench_function($ours, |b| {
             let mut rng = Pcg32::new(42, 54);
             let exponential = Exponential::<$f>::new(1.0).unwrap();
+            let mut uniforms = vec![0.0 as $f; DRAWS];
             let mut out = vec![0.0 as $f; DRAWS];
             b.iter(|| {
-                rng.fill_uniform::<$f>(&mut out);
-                for x in out.iter_mut() {
-                    *x = Sampler::sample(&exponential, *x);
-                }
+                rng.fill_uniform::<$f>(&mut uniforms);
+                Sampler::sample_slice(&exponential, &uniforms, &mut out)
+                    .expect("slices of equal length");
                 black_box(&mut out);
             })
         });
@@ -113,8 +116,8 @@ macro_rules! batch_pair {
 fn batch(c: &mut Criterion) {
     let mut group = c.benchmark_group("exponential_batch");
     group.throughput(Throughput::Elements(DRAWS as u64));
-    batch_pair!(group, f32, "ours_loop_f32", "rand_distr_exp1_f32");
-    batch_pair!(group, f64, "ours_loop_f64", "rand_distr_exp1_f64");
+    batch_pair!(group, f32, "ours_sample_slice_f32", "rand_distr_exp1_f32");
+    batch_pair!(group, f64, "ours_sample_slice_f64", "rand_distr_exp1_f64");
     group.finish();
 }
 
