@@ -8,6 +8,14 @@
 //!   mutant 4·10⁶ / 10⁷; second-level 100 seeds × 10⁴ / 500 × 5·10⁴; randomized QMC 2·10⁴ /
 //!   2·10⁵ seeds. `--samples N` overrides the KS and χ² counts.
 //! - `cargo xtask sample <SAMPLER> ...`: samples for outside tools (see [`sample`]).
+//! - `cargo xtask stress ...`: exhaustive and edge sweeps (see [`stress`]).
+//! - `cargo xtask bench [--quick] [--smoke] ...`: run time against error (see [`bench`]).
+//! - `cargo xtask bench --peers [--quick] [--only BENCH,...] [--no-run]`: runs every criterion
+//!   bench of `montecarlo-benches` side by side with its peers (fat-LTO `[profile.bench]`,
+//!   baseline target) and writes `target/bench/ratios.md`: one row per pair, ours/peer in f32
+//!   and f64 from criterion's median time per iteration, the target and whether it is met.
+//!   `--quick` passes `--warm-up-time 1 --measurement-time 2`. Exit code 1 if any estimate is
+//!   missing (the table says which).
 
 mod bench;
 mod erased;
@@ -23,7 +31,7 @@ mod validate;
 
 use std::time::Instant;
 
-const USAGE: &str = "usage: cargo xtask validate [--quick] [--seed S] [--filter NAME] [--samples N] [--out DIR]\n       cargo xtask sample <SAMPLER> [--PARAM VALUE]... [--precision f32|f64] [--n N] [--seed S] [--u-from-stdin] [--pdf]\n       cargo xtask sample --list";
+const USAGE: &str = "usage: cargo xtask validate [--quick] [--seed S] [--filter NAME] [--samples N] [--out DIR]\n       cargo xtask sample <SAMPLER> [--PARAM VALUE]... [--precision f32|f64] [--n N] [--seed S] [--u-from-stdin] [--pdf]\n       cargo xtask sample --list\n       cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc] [--threads N]\n       cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]\n       cargo xtask bench --peers [--quick] [--only BENCH[,BENCH...]] [--no-run] [--criterion-dir DIR] [--out DIR]";
 
 struct ValidateOptions {
     quick: bool,
@@ -148,7 +156,7 @@ fn main() {
         },
         Some("sample") => sample::main(&args[1..]),
         Some("stress") => i32::from(stress::run(&args[1..]) != std::process::ExitCode::SUCCESS),
-        Some("bench") => i32::from(bench::run(&args[1..]) != std::process::ExitCode::SUCCESS),
+        Some("bench") => bench::main(&args[1..]),
         _ => {
             eprintln!("{USAGE}");
             2

@@ -1,5 +1,6 @@
 //! End-to-end tests of the `xtask` binary: `sample`'s exact output format, `--u-from-stdin`,
-//! exit code 2 on bad input, and `validate` failing (with its CSV and SVG) on a broken sampler.
+//! exit code 2 on bad input, `validate` failing (with its CSV and SVG) on a broken sampler, and
+//! `bench --peers --no-run` building its ratio table from fixture estimates.
 
 use mc_core::Sampler;
 use std::io::Write;
@@ -295,4 +296,104 @@ fn a_broken_sampler_fails_validate_and_leaves_its_plots() {
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Writes a criterion `estimates.json` whose median is `nanoseconds` (the mean differs, so
+/// reading the wrong statistic shows).
+fn write_estimate(criterion: &std::path::Path, group: &str, id: &str, nanoseconds: f64) {
+    let dir = criterion.join(group).join(id).join("new");
+    std::fs::create_dir_all(&dir).expect("the fixture directory is created");
+    let body = format!(
+        "{{\"mean\":{{\"confidence_interval\":{{\"confidence_level\":0.95,\"lower_bound\":1.0,\"upper_bound\":2.0}},\"point_estimate\":{mean},\"standard_error\":0.1}},\
+         \"median\":{{\"confidence_interval\":{{\"confidence_level\":0.95,\"lower_bound\":1.0,\"upper_bound\":2.0}},\"point_estimate\":{nanoseconds},\"standard_error\":0.1}},\
+         \"median_abs_dev\":{{\"confidence_interval\":{{\"confidence_level\":0.95,\"lower_bound\":1.0,\"upper_bound\":2.0}},\"point_estimate\":3.0,\"standard_error\":0.1}},\
+         \"slope\":null,\"std_dev\":{{\"confidence_interval\":{{\"confidence_level\":0.95,\"lower_bound\":1.0,\"upper_bound\":2.0}},\"point_estimate\":4.0,\"standard_error\":0.1}}}}",
+        mean = 7.0 * nanoseconds
+    );
+    std::fs::write(dir.join("estimates.json"), body).expect("the fixture is written");
+}
+
+#[test]
+fn peers_table_from_fixture_estimates_reports_ratios_and_missing_ones() {
+    let root = std::env::temp_dir().join(format!("xtask-peers-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    let criterion = root.join("criterion");
+    let out = root.join("out");
+    let args = |only: &str| {
+        vec![
+            "bench".to_string(),
+            "--peers".into(),
+            "--no-run".into(),
+            "--only".into(),
+            only.into(),
+            "--criterion-dir".into(),
+            criterion.to_string_lossy().into(),
+            "--out".into(),
+            out.to_string_lossy().into(),
+        ]
+    };
+    let run = |only: &str| {
+        let a = args(only);
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        xtask(&a, None)
+    };
+
+    // The rng row with its f64 peer missing: the table is written, the exit code is 1.
+    write_estimate(&criterion, "pcg32_uniform", "ours_f32", 900.0);
+    write_estimate(&criterion, "pcg32_uniform", "rand_pcg_f32", 1000.0);
+    write_estimate(&criterion, "pcg32_uniform", "ours_f64", 1100.0);
+    let o = run("rng");
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let table = std::fs::read_to_string(out.join("ratios.md")).expect("ratios.md is written");
+    let row = table
+        .lines()
+        .find(|l| l.starts_with("| `Pcg32::uniform`"))
+        .unwrap_or_else(|| panic!("no Pcg32 row in\n{table}"));
+    assert_eq!(
+        row,
+        "| `Pcg32::uniform` | `rand_pcg::Pcg32` + `StandardUniform` | 0.90 | **missing** | ≤ 1.05 | missing (f64) |"
+    );
+    assert!(table.contains("pcg32_uniform/rand_pcg_f64"), "{table}");
+    assert!(
+        table.contains("Command: `cargo xtask bench --peers --no-run --only rng"),
+        "{table}"
+    );
+    assert!(
+        !table.contains("Exponential"),
+        "--only rng keeps only its rows:\n{table}"
+    );
+
+    // Complete: the f64 ratio is 1.10 (> 1.05, not met), and the speed-up row is peer/ours.
+    write_estimate(&criterion, "pcg32_uniform", "rand_pcg_f64", 1000.0);
+    write_estimate(&criterion, "parallel", "parallel_all_threads", 500.0);
+    write_estimate(&criterion, "parallel", "chunked_one_thread", 950.0);
+    let o = run("rng,parallel");
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let table = std::fs::read_to_string(out.join("ratios.md")).expect("ratios.md is written");
+    assert!(
+        table.contains("| 0.90 | 1.10 | ≤ 1.05 | no (f64) |"),
+        "{table}"
+    );
+    assert!(
+        table.contains("| — | 1.90 | ≥ 1.8 (speed-up, higher is better) | yes |"),
+        "{table}"
+    );
+    assert!(!table.contains("missing"), "{table}");
+
+    // A bench that does not exist is a usage error.
+    let o = run("nope");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.starts_with("error: --only: no bench `nope`"), "{err}");
+    let _ = std::fs::remove_dir_all(&root);
 }

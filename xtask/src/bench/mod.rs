@@ -13,7 +13,12 @@
 //! A configuration stops growing N once its next level's R estimates would take more than
 //! `--budget` seconds (default 60, 1 with `--quick`): the slow ones (Owen-scrambled Halton) end at a smaller N, and the
 //! report says where each series ends.
+//!
+//! `cargo xtask bench --peers [--quick] [--only BENCH,...]` is a different task: it runs the
+//! criterion benches side by side with the ecosystem peers and writes the ratio table
+//! `target/bench/ratios.md` (see [`peers`]).
 
+mod peers;
 mod plots;
 mod problems;
 mod report;
@@ -40,7 +45,7 @@ struct Options {
     budget_seconds: f64,
 }
 
-const USAGE: &str = "usage: cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]";
+const USAGE: &str = "usage: cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]\n       cargo xtask bench --peers [--quick] [--only BENCH[,BENCH...]] [--no-run] [--criterion-dir DIR] [--out DIR]";
 
 fn parse(args: &[String]) -> Result<Options, String> {
     let mut quick = false;
@@ -246,6 +251,17 @@ fn adaptive(
         median_relative_error: median(&mut errors.clone()),
         max_relative_error: errors.iter().copied().fold(0.0, f64::max),
     })
+}
+
+/// `cargo xtask bench ARGS`: the ratio table with `--peers`, else the study; the exit code.
+pub fn main(args: &[String]) -> i32 {
+    if let Some(at) = args.iter().position(|a| a == "--peers") {
+        let mut rest = args.to_vec();
+        rest.remove(at);
+        peers::run(&rest)
+    } else {
+        i32::from(run(args) != ExitCode::SUCCESS)
+    }
 }
 
 /// Runs the study; see the module docs.
