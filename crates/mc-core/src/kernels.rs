@@ -222,24 +222,24 @@ fn log_of_normal<const N: usize, const CORRECTED: bool>(
     k * LN2_HI - ((half_f_squared - (tail + (k * LN2_LO + correction))) - f)
 }
 
+// The special cases below are selects on values computed for every input, written as
+// separate non-short-circuit steps: that is what lets a loop over the kernels vectorize.
+
 #[inline(always)]
 fn ln_1p_in_f64<const N: usize, const CORRECTED: bool>(x: f64, coefficients: &[f64; N]) -> f64 {
     let y = 1.0 + x;
     // The exact rounding error of 1 + x (Fast2Sum, larger operand first).
-    let c = if x.abs() <= 1.0 {
-        x - (y - 1.0)
-    } else {
-        1.0 - (y - x)
-    };
+    let x_is_larger = x.abs() > 1.0;
+    let larger = if x_is_larger { x } else { 1.0 };
+    let smaller = if x_is_larger { 1.0 } else { x };
+    let c = smaller - (y - larger);
     let log = log_of_normal::<N, CORRECTED>(y, c, 0.0, coefficients);
-    if x == 0.0 || x == f64::INFINITY {
+    let log = if x > -1.0 { log } else { f64::NAN };
+    let log = if x == -1.0 { f64::NEG_INFINITY } else { log };
+    if (x == 0.0) | (x == f64::INFINITY) {
         x
-    } else if x > -1.0 {
-        log
-    } else if x == -1.0 {
-        f64::NEG_INFINITY
     } else {
-        f64::NAN
+        log
     }
 }
 
@@ -254,15 +254,9 @@ fn ln_in_f64<const N: usize>(x: f64, coefficients: &[f64; N]) -> f64 {
     };
     let adjustment = if subnormal { -54.0 } else { 0.0 };
     let log = log_of_normal::<N, false>(y, 0.0, adjustment, coefficients);
-    if x > 0.0 && x < f64::INFINITY {
-        log
-    } else if x == 0.0 {
-        f64::NEG_INFINITY
-    } else if x == f64::INFINITY {
-        x
-    } else {
-        f64::NAN
-    }
+    let log = if x > 0.0 { log } else { f64::NAN };
+    let log = if x == 0.0 { f64::NEG_INFINITY } else { log };
+    if x == f64::INFINITY { x } else { log }
 }
 
 /// `x = k·ln 2 + r` with `r + δ` the reduced argument to 2⁻¹⁰⁶; returns `(k, r, δ)`.
@@ -346,12 +340,9 @@ pub fn ln_1p_f64(x: f64) -> f64 {
 /// ln(1 + x) in f32, computed in f64 and rounded once.
 #[inline]
 pub fn ln_1p_f32(x: f32) -> f32 {
+    let log = ln_1p_in_f64::<4, false>(f64::from(x), &LOG_F32) as f32;
     // Below 2⁻²⁹ in magnitude, 1 + x is not exact in f64, but ln(1 + x) rounds to x in f32.
-    if x.abs() < 1.862_645_1e-9 {
-        x
-    } else {
-        ln_1p_in_f64::<4, false>(f64::from(x), &LOG_F32) as f32
-    }
+    if x.abs() < 1.862_645_1e-9 { x } else { log }
 }
 /// ln x in f64.
 #[inline]
