@@ -50,8 +50,10 @@ pub(crate) fn concentric_sample<F: Float>(u: [F; 2]) -> ConcentricPoint<F> {
     } else {
         (cos_t, sin_t)
     };
-    // |radius| recomputed from the exact 1 − r, so that x, y and 1 − r agree.
-    let signed_r = (F::ONE - one_minus_r).copysign(radius);
+    // |radius| recomputed from the exact 1 − r, so that x, y and 1 − r agree; the sign as a
+    // select (libm's copysign is an out-of-line call). radius is never −0.
+    let r = F::ONE - one_minus_r;
+    let signed_r = if radius < F::ZERO { -r } else { r };
     ConcentricPoint {
         x: signed_r * cos_phi,
         y: signed_r * sin_phi,

@@ -42,7 +42,12 @@ impl<F: Float> Frame<F> {
     #[inline]
     pub fn from_normal(normal: F::Vec3) -> Self {
         let (x, y, z) = (normal.x(), normal.y(), normal.z());
-        let s = F::ONE.copysign(z);
+        // sign(z) with −0 → −1, as a select (libm's copysign is an out-of-line call).
+        let s = if z.is_sign_negative() {
+            -F::ONE
+        } else {
+            F::ONE
+        };
         let a = -F::ONE / (s + z);
         let b = x * y * a;
         let tangent = F::Vec3::new(F::ONE + s * x * x * a, s * b, -s * x);

@@ -72,7 +72,7 @@ pub(crate) fn clamp_uniform<F: Float>(x: F) -> F {
     }
 }
 
-/// Inherent `pdf`, `invert` and `sample_with_pdf` for the parameterless warps, generic over the
+/// Inherent `sample`, `pdf`, `invert`, `sample_with_pdf` and `sample_slice` for the parameterless warps, generic over the
 /// vector type so that `CosineHemisphere.pdf(w)` infers the precision from `w` (the trait
 /// methods cannot: `F::Vec3` does not name `F`). They forward to the [`Sampler`] impls.
 macro_rules! inherent_forms {
@@ -97,6 +97,18 @@ macro_rules! inherent_forms {
             #[inline]
             pub fn sample_with_pdf<F: Float>(&self, u: [F; 2]) -> (<F as Float>::$assoc, F) {
                 <Self as Sampler<F>>::sample_with_pdf(self, u)
+            }
+            #[doc = concat!("[`Sampler::sample_slice`] for this warp: `out[i] = sample(uniforms[i])`.")]
+            ///
+            /// # Errors
+            /// [`mc_core::SliceLengthMismatch`] if the slices differ in length.
+            #[inline]
+            pub fn sample_slice<F: Float>(
+                &self,
+                uniforms: &[[F; 2]],
+                out: &mut [<F as Float>::$assoc],
+            ) -> Result<(), mc_core::SliceLengthMismatch> {
+                <Self as Sampler<F>>::sample_slice(self, uniforms, out)
             }
         }
     };
