@@ -94,6 +94,9 @@ pub trait Float:
     /// [`crate::kernels::ln_1p`] for this type.
     #[doc(hidden)]
     fn kernel_ln_1p(self) -> Self;
+    /// [`crate::kernels::ln_1p_wide`] for this type.
+    #[doc(hidden)]
+    fn kernel_ln_1p_wide(self) -> f64;
     /// [`crate::kernels::ln`] for this type.
     #[doc(hidden)]
     fn kernel_ln(self) -> Self;
@@ -121,8 +124,12 @@ pub trait Float:
 
 macro_rules! impl_float {
     ($t:ident, $bits:ty, $signed:ty, $vec2:ty, $vec3:ty, $digits:expr,
-     $ln_1p:path, $ln:path, $exp:path, $exp_m1:path, $sin_cos_turns:path) => {
+     $ln_1p:path, $ln_1p_wide:path, $ln:path, $exp:path, $exp_m1:path, $sin_cos_turns:path) => {
         impl Float for $t {
+            #[inline(always)]
+            fn kernel_ln_1p_wide(self) -> f64 {
+                $ln_1p_wide(self)
+            }
             #[inline(always)]
             fn kernel_ln_1p(self) -> Self {
                 $ln_1p(self)
@@ -224,6 +231,7 @@ impl_float!(
     glam::Vec3,
     24,
     kernels::ln_1p_f32,
+    kernels::ln_1p_wide_f32,
     kernels::ln_f32,
     kernels::exp_f32,
     kernels::exp_m1_f32,
@@ -236,6 +244,7 @@ impl_float!(
     glam::DVec2,
     glam::DVec3,
     53,
+    kernels::ln_1p_f64,
     kernels::ln_1p_f64,
     kernels::ln_f64,
     kernels::exp_f64,

@@ -47,6 +47,14 @@ pub fn ln_1p<F: Float>(x: F) -> F {
     x.kernel_ln_1p()
 }
 
+/// [`ln_1p`] before its final rounding to `F`: for f64 the same value; for f32 the f64 it
+/// rounds, within 2⁻³⁵ relative of the true value. For callers that go on computing (a
+/// division by a rate, say) and round once at the end.
+#[inline(always)]
+pub fn ln_1p_wide<F: Float>(x: F) -> f64 {
+    x.kernel_ln_1p_wide()
+}
+
 /// ln x for `x > 0`, subnormals included; `−∞` at 0, NaN below 0 and for NaN, `+∞` at `+∞`.
 #[inline(always)]
 pub fn ln<F: Float>(x: F) -> F {
@@ -187,6 +195,28 @@ fn polynomial<const N: usize>(z: f64, coefficients: &[f64; N]) -> f64 {
     sum
 }
 
+/// `(k, m)` with `y = 2ᵏ·m`, `m ∈ [√½, √2)`, for a finite normal `y > 0`; `k` as an exact f64.
+#[inline(always)]
+fn split_exponent(y: f64) -> (f64, f64) {
+    let bits = y.to_bits();
+    let exponent_field = bits.wrapping_add(SQRT_HALF_OFFSET) >> 52;
+    let m = f64::from_bits(bits.wrapping_sub(exponent_field.wrapping_sub(1023) << 52));
+    // k as f64, exactly: 2⁵² + field, minus 2⁵² + 1023.
+    let k = f64::from_bits(0x4330_0000_0000_0000 | exponent_field) - 4_503_599_627_371_519.0;
+    (k, m)
+}
+
+/// `ln(2ʲ·y)` to 2⁻³⁵ relative, for results rounded to f32: `(k + j)·ln 2 + s·(2 + z·T(z))`
+/// without the split constants and the f² correction of the f64 form, which only f64 needs.
+#[inline(always)]
+fn log_for_f32(y: f64, exponent_adjustment: f64) -> f64 {
+    let (k, m) = split_exponent(y);
+    let f = m - 1.0;
+    let s = f / (2.0 + f);
+    let z = s * s;
+    (k + exponent_adjustment) * core::f64::consts::LN_2 + s * (2.0 + z * polynomial(z, &LOG_F32))
+}
+
 /// `ln(2ʲ·(y + c))` for a finite normal `y > 0`, an exponent adjustment `j` and, when
 /// `CORRECTED`, a tiny absolute correction `c` (`|c| ≤ ulp(y)`): `(k + j)·ln 2 + ln m + c/y`.
 /// The reciprocal in `c/y` needs only a few bits, so it is two Newton steps from `2 − m`
@@ -200,10 +230,8 @@ fn log_of_normal<const N: usize, const CORRECTED: bool>(
 ) -> f64 {
     let bits = y.to_bits();
     let exponent_field = bits.wrapping_add(SQRT_HALF_OFFSET) >> 52;
-    let m = f64::from_bits(bits.wrapping_sub(exponent_field.wrapping_sub(1023) << 52));
-    // k as f64, exactly: 2⁵² + field, minus 2⁵² + 1023.
-    let k = f64::from_bits(0x4330_0000_0000_0000 | exponent_field) - 4_503_599_627_371_519.0
-        + exponent_adjustment;
+    let (k, m) = split_exponent(y);
+    let k = k + exponent_adjustment;
     let f = m - 1.0;
     let s = f / (2.0 + f);
     let z = s * s;
@@ -241,6 +269,34 @@ fn ln_1p_in_f64<const N: usize, const CORRECTED: bool>(x: f64, coefficients: &[f
     } else {
         log
     }
+}
+
+/// ln(1 + x) for an f32 `x`, before its rounding to f32. Below 2⁻²⁹ in magnitude 1 + x is not
+/// exact in f64, but there ln(1 + x) = x(1 − x/2 + …) is x to f32 precision (and x − x²/2 in
+/// f64 is within 2⁻⁵⁸ relative). This is [`ln_1p_wide`] for f32.
+#[inline(always)]
+pub fn ln_1p_wide_f32(x: f32) -> f64 {
+    let x = f64::from(x);
+    let log = log_for_f32(1.0 + x, 0.0);
+    let log = if x > -1.0 { log } else { f64::NAN };
+    let log = if x == -1.0 { f64::NEG_INFINITY } else { log };
+    let log = if x == f64::INFINITY { x } else { log };
+    if x.abs() < 1.862_645_149_230_957e-9 {
+        x - 0.5 * x * x
+    } else {
+        log
+    }
+}
+
+/// ln x for an f32 `x`, before its rounding to f32.
+#[inline(always)]
+fn ln_wide_f32(x: f32) -> f64 {
+    let x = f64::from(x);
+    // f32 subnormals are normal in f64.
+    let log = log_for_f32(x, 0.0);
+    let log = if x > 0.0 { log } else { f64::NAN };
+    let log = if x == 0.0 { f64::NEG_INFINITY } else { log };
+    if x == f64::INFINITY { x } else { log }
 }
 
 #[inline(always)]
@@ -340,9 +396,7 @@ pub fn ln_1p_f64(x: f64) -> f64 {
 /// ln(1 + x) in f32, computed in f64 and rounded once.
 #[inline]
 pub fn ln_1p_f32(x: f32) -> f32 {
-    let log = ln_1p_in_f64::<4, false>(f64::from(x), &LOG_F32) as f32;
-    // Below 2⁻²⁹ in magnitude, 1 + x is not exact in f64, but ln(1 + x) rounds to x in f32.
-    if x.abs() < 1.862_645_1e-9 { x } else { log }
+    ln_1p_wide_f32(x) as f32
 }
 /// ln x in f64.
 #[inline]
@@ -352,7 +406,7 @@ pub fn ln_f64(x: f64) -> f64 {
 /// ln x in f32, computed in f64 and rounded once.
 #[inline]
 pub fn ln_f32(x: f32) -> f32 {
-    ln_in_f64(f64::from(x), &LOG_F32) as f32
+    ln_wide_f32(x) as f32
 }
 /// eˣ in f64.
 #[inline]

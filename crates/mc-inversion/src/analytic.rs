@@ -34,7 +34,8 @@ fn check_finite_positive<F: Float>(name: &'static str, value: F) -> Result<f64, 
 ///
 /// - pdf `p(x) = λ·e^(−λx)` for `x ≥ 0` (length measure), 0 for `x < 0`;
 /// - cdf `P(x) = 1 − e^(−λx) = −expm1(−λx)`;
-/// - sample `x = −ln_1p(−u)/λ`, computed in `F`. Unlike the naive `−ln(1 − u)/λ`, which in f32
+/// - sample `x = −ln_1p(−u)/λ` by [`kernels::ln_1p`]; in f32 the whole expression is evaluated
+///   in f64 (as `−ln_1p(−u)·(1/λ)`) and rounded once. Unlike the naive `−ln(1 − u)/λ`, which in f32
 ///   returns 0 for every `u < 2⁻²⁵` and is twice too large near `u = 3·10⁻⁸` (because `1 − u`
 ///   rounds), it keeps full relative precision as `u → 0`;
 /// - invert `u = −expm1(−λx)`, clamped below 1.
@@ -44,8 +45,8 @@ fn check_finite_positive<F: Float>(name: &'static str, value: F) -> Result<f64, 
 /// ([`Exponential::max_sample`]). No output is NaN, infinite or negative.
 ///
 /// Accuracy (measured, see the crate docs): the f32 sample is within 1 ulp of the correctly
-/// rounded value at every `u` on the 2⁻²⁴ lattice (λ = 1; other rates add the rounding of the
-/// division, at most 1 more ulp).
+/// rounded value at every f32 `u` in `[0, 1)`, for every rate; in f64 the division by λ adds
+/// its rounding, at most 1 more ulp, for λ ≠ 1.
 ///
 /// ```
 /// use mc_core::{Float, Sampler};
@@ -61,6 +62,8 @@ fn check_finite_positive<F: Float>(name: &'static str, value: F) -> Result<f64, 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Exponential<F: Float> {
     rate: F,
+    /// 1/λ in f64, for the f32 path.
+    inverse_rate: f64,
     max_sample: F,
 }
 
@@ -74,6 +77,7 @@ impl<F: Float> Exponential<F> {
         check_finite_positive("rate", rate)?;
         let candidate = Self {
             rate,
+            inverse_rate: 1.0 / rate.into_f64(),
             max_sample: F::ZERO,
         };
         let max_sample = candidate.sample(F::ONE_MINUS_EPSILON);
@@ -83,7 +87,10 @@ impl<F: Float> Exponential<F> {
                 value: rate.into_f64(),
             });
         }
-        Ok(Self { rate, max_sample })
+        Ok(Self {
+            max_sample,
+            ..candidate
+        })
     }
 
     /// λ.
@@ -111,7 +118,11 @@ impl<F: Float> Sampler<F> for Exponential<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
-        -kernels::ln_1p(-u) / self.rate
+        if F::MANTISSA_DIGITS <= 24 {
+            F::from_f64(-kernels::ln_1p_wide(-u) * self.inverse_rate)
+        } else {
+            -kernels::ln_1p(-u) / self.rate
+        }
     }
 
     #[inline]
