@@ -65,7 +65,7 @@ pub use halton::{
 };
 pub use independent::{Independent, IndependentSource};
 pub use kronecker::{KRONECKER_MAX_DIMENSIONS, Kronecker};
-pub use sequence::Sequence;
+pub use sequence::{Sequence, SequenceCursor};
 pub use sobol::{OwenSobol, SOBOL_DIMENSIONS, SOBOL_POINTS, Sobol, SobolScramble};
 pub use stratified::{LatinHypercube, Stratified};
 
@@ -97,6 +97,20 @@ pub trait PointSet<F: Float> {
                 limit: u32::MAX,
             })?;
         Ok([self.sample(index, dimension)?, self.sample(index, next)?])
+    }
+    /// Exactly [`PointSet::sample`]`(index, dimension)`, for a caller that walks the points in
+    /// order and keeps `cursor` between calls ([`Sequence`] does): a point set that can step
+    /// from point `index − 1` to `index` faster than it evaluates a point from scratch keeps
+    /// what it needs there. The default ignores the cursor.
+    #[inline]
+    fn sample_in_sequence(
+        &self,
+        index: u64,
+        dimension: u32,
+        cursor: &mut SequenceCursor,
+    ) -> Result<F, QmcError> {
+        let _ = cursor;
+        self.sample(index, dimension)
     }
     /// The same point set with another seed (per pixel, per task).
     fn reseeded(&self, seed: u64) -> Self

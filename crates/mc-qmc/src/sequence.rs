@@ -3,7 +3,50 @@
 use mc_core::{Float, UniformSource};
 
 use crate::hash::hash3;
+use crate::sobol::STEPPED_DIMENSIONS;
 use crate::{PointSet, QmcError};
+
+/// One dimension's memory in a [`SequenceCursor`]: the point `next_index − 1`, its
+/// unscrambled value and that value bit-reversed.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct CursorSlot {
+    pub(crate) next_index: u64,
+    pub(crate) value: u32,
+    pub(crate) reversed: u32,
+}
+
+/// What a [`Sequence`] remembers of the points it has produced, so that a point set can step
+/// from point `i − 1` to point `i` instead of evaluating point `i` from scratch (see
+/// [`PointSet::sample_in_sequence`]; [`crate::Sobol`] uses it for its first 16 dimensions).
+///
+/// It holds only functions of `(index, dimension)`, never of a seed, so a cursor can never
+/// change a value: any cursor gives what [`PointSet::sample`] gives. A new cursor holds point 0.
+#[derive(Clone, Debug)]
+pub struct SequenceCursor {
+    pub(crate) slots: [CursorSlot; STEPPED_DIMENSIONS],
+}
+
+impl SequenceCursor {
+    /// A cursor at point 0 of every dimension.
+    #[inline]
+    pub const fn new() -> Self {
+        // Point 0 of every Sobol dimension is 0.
+        Self {
+            slots: [CursorSlot {
+                next_index: 1,
+                value: 0,
+                reversed: 0,
+            }; STEPPED_DIMENSIONS],
+        }
+    }
+}
+
+impl Default for SequenceCursor {
+    #[inline]
+    fn default() -> Self {
+        Self::new()
+    }
+}
 
 /// Walks the dimensions of one sample of a [`PointSet`] at a time: the
 /// [`mc_core::UniformSource`] the estimators consume.
@@ -31,12 +74,28 @@ use crate::{PointSet, QmcError};
 ///     Err(QmcError::IndexOutOfRange { index: 1 << 32, limit: 1 << 32 })
 /// );
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+///
+/// **In order.** Consecutive indices are the fast path: the sequence keeps a
+/// [`SequenceCursor`], so a point set such as [`crate::Sobol`] steps each dimension from the
+/// previous point with one XOR. Jumps are allowed and give the same values.
+#[derive(Clone, Debug)]
 pub struct Sequence<P> {
     point_set: P,
     index: u64,
     dimension: u32,
     error: Option<QmcError>,
+    cursor: SequenceCursor,
+}
+
+/// Equal when the point sets, positions and recorded errors are: the cursor is a cache that
+/// never changes a value, so it is left out.
+impl<P: PartialEq> PartialEq for Sequence<P> {
+    fn eq(&self, other: &Self) -> bool {
+        self.point_set == other.point_set
+            && self.index == other.index
+            && self.dimension == other.dimension
+            && self.error == other.error
+    }
 }
 
 impl<P> Sequence<P> {
@@ -48,6 +107,7 @@ impl<P> Sequence<P> {
             index: 0,
             dimension: 0,
             error: None,
+            cursor: SequenceCursor::new(),
         }
     }
 
@@ -104,7 +164,8 @@ impl<P> Sequence<P> {
     {
         let dimension = self.dimension;
         self.dimension = self.dimension.wrapping_add(1);
-        self.point_set.sample(self.index, dimension)
+        self.point_set
+            .sample_in_sequence(self.index, dimension, &mut self.cursor)
     }
 }
 

@@ -3,9 +3,9 @@
 
 use mc_core::Float;
 
-use crate::hash::{hash2, hash3, mix64, nested_uniform_scramble, seed32};
+use crate::hash::{hash2, hash3, laine_karras, mix64, nested_uniform_scramble, seed32};
 use crate::joe_kuo::{JOE_KUO_6_21201, SOBOL_ROW_WIDTH, SOBOL_TABLE_DIMENSIONS};
-use crate::{PointSet, QmcError};
+use crate::{PointSet, QmcError, SequenceCursor};
 
 /// The number of Sobol dimensions in the built-in Joe–Kuo table.
 pub const SOBOL_DIMENSIONS: u32 = SOBOL_TABLE_DIMENSIONS as u32;
@@ -62,29 +62,68 @@ const fn build_directions() -> [[u32; 32]; SOBOL_TABLE_DIMENSIONS] {
 /// The 32-bit direction vectors of every dimension, computed at compile time (128 KiB).
 static DIRECTIONS: [[u32; 32]; SOBOL_TABLE_DIMENSIONS] = build_directions();
 
-/// Byte tables for dimensions 0–3: entry `[byte][value][dimension]` is the XOR of the
-/// direction vectors selected by the 8 index bits `value` at byte position `byte` (16 KiB).
-/// Four lookups replace the 32-step bit loop in the padded sampler.
-static BYTE_TABLES_4D: [[[u32; 4]; 256]; 4] = build_byte_tables();
+/// The number of leading dimensions whose values [`crate::SequenceCursor`] steps from one
+/// point to the next, and whose randomization words [`Sobol`] keeps at hand.
+pub(crate) const STEPPED_DIMENSIONS: usize = 16;
 
-const fn build_byte_tables() -> [[[u32; 4]; 256]; 4] {
+/// `STEP[d][t] = v_{d,0} ⊕ … ⊕ v_{d,t}`: going from index `i − 1` to `i` flips index bits
+/// `0..=t` with `t` the number of trailing zeros of `i`, so the Sobol value changes by this one
+/// word. Entry `[d][t]` of `STEP_REVERSED` is the same word bit-reversed.
+static STEP: [[u32; 32]; STEPPED_DIMENSIONS] = build_steps(false);
+static STEP_REVERSED: [[u32; 32]; STEPPED_DIMENSIONS] = build_steps(true);
+
+const fn build_steps(reversed: bool) -> [[u32; 32]; STEPPED_DIMENSIONS] {
+    let mut table = [[0u32; 32]; STEPPED_DIMENSIONS];
+    let mut d = 0;
+    while d < STEPPED_DIMENSIONS {
+        let v = direction_vectors(&JOE_KUO_6_21201[d]);
+        let mut prefix = 0u32;
+        let mut t = 0;
+        while t < 32 {
+            prefix ^= v[t];
+            table[d][t] = if reversed {
+                prefix.reverse_bits()
+            } else {
+                prefix
+            };
+            t += 1;
+        }
+        d += 1;
+    }
+    table
+}
+
+/// Byte tables for dimensions 0–3 of the padded sampler, indexed by the bytes of the
+/// *bit-reversed* shuffled index `r = R(π(i))` (the Laine–Karras output before its final
+/// reversal), so no reversal of the shuffled index is needed: entry `[byte][value][dimension]`
+/// is the XOR of the direction vectors that the 8 bits `value` at byte `byte` of `r` select.
+/// `REVERSED_BYTE_TABLES_4D` holds those values bit-reversed, the form the value's own Owen
+/// scramble starts from; `PLAIN_BYTE_TABLES_4D` holds them as they are (the f64 path hashes
+/// them). 16 KiB each.
+static REVERSED_BYTE_TABLES_4D: [[[u32; 4]; 256]; 4] = build_byte_tables(true);
+static PLAIN_BYTE_TABLES_4D: [[[u32; 4]; 256]; 4] = build_byte_tables(false);
+
+const fn build_byte_tables(reversed: bool) -> [[[u32; 4]; 256]; 4] {
     let directions = build_directions_4d();
     let mut tables = [[[0u32; 4]; 256]; 4];
     let mut byte = 0;
     while byte < 4 {
         let mut value = 0;
         while value < 256 {
+            // Byte `byte` of r is byte `3 − byte` of the index, its bits reversed.
+            let index_bits = (value as u8).reverse_bits() as usize;
+            let index_byte = 3 - byte;
             let mut dimension = 0;
             while dimension < 4 {
                 let mut x = 0u32;
                 let mut bit = 0;
                 while bit < 8 {
-                    if (value >> bit) & 1 == 1 {
-                        x ^= directions[dimension][byte * 8 + bit];
+                    if (index_bits >> bit) & 1 == 1 {
+                        x ^= directions[dimension][index_byte * 8 + bit];
                     }
                     bit += 1;
                 }
-                tables[byte][value][dimension] = x;
+                tables[byte][value][dimension] = if reversed { x.reverse_bits() } else { x };
                 dimension += 1;
             }
             value += 1;
@@ -120,19 +159,72 @@ fn sobol_u32_unchecked(index: u32, dimension: usize) -> u32 {
     x
 }
 
-/// Dimensions 0–3 of the unscrambled Sobol point `index`, by four byte-table lookups.
+/// The unscrambled value of point `index` in `dimension`, and its bit reversal, stepped from
+/// the cursor's previous point of that dimension when that point is `index − 1` (one XOR),
+/// evaluated from the index otherwise; the cursor then holds point `index`.
 #[inline(always)]
-fn sobol_4d_u32(index: u32) -> [u32; 4] {
-    let t0 = &BYTE_TABLES_4D[0][(index & 0xff) as usize];
-    let t1 = &BYTE_TABLES_4D[1][((index >> 8) & 0xff) as usize];
-    let t2 = &BYTE_TABLES_4D[2][((index >> 16) & 0xff) as usize];
-    let t3 = &BYTE_TABLES_4D[3][(index >> 24) as usize];
-    [
-        t0[0] ^ t1[0] ^ t2[0] ^ t3[0],
-        t0[1] ^ t1[1] ^ t2[1] ^ t3[1],
-        t0[2] ^ t1[2] ^ t2[2] ^ t3[2],
-        t0[3] ^ t1[3] ^ t2[3] ^ t3[3],
-    ]
+fn unscrambled_in_sequence(
+    index: u32,
+    dimension: usize,
+    cursor: &mut SequenceCursor,
+) -> (u32, u32) {
+    if let Some(slot) = cursor.slots.get_mut(dimension) {
+        let next = index as u64 + 1;
+        if slot.next_index == index as u64 {
+            // The slot holds point index − 1 (next_index ≥ 1, so index ≥ 1 here).
+            let t = (index.trailing_zeros() & 31) as usize;
+            slot.value ^= STEP[dimension][t];
+            slot.reversed ^= STEP_REVERSED[dimension][t];
+        } else if slot.next_index != next {
+            let x = sobol_u32_unchecked(index, dimension);
+            slot.value = x;
+            slot.reversed = x.reverse_bits();
+        }
+        slot.next_index = next;
+        (slot.value, slot.reversed)
+    } else {
+        let x = sobol_u32_unchecked(index, dimension);
+        (x, x.reverse_bits())
+    }
+}
+
+/// Dimensions 0–3 of the Sobol point with the bit-reversed shuffled index `r`: the values
+/// bit-reversed, and as they are.
+#[inline(always)]
+fn sobol_4d_from_reversed_index(r: u32) -> ([u32; 4], [u32; 4]) {
+    let bytes = r.to_le_bytes();
+    let mut reversed = [0u32; 4];
+    let mut plain = [0u32; 4];
+    for (byte, value) in bytes.iter().enumerate() {
+        let a = &REVERSED_BYTE_TABLES_4D[byte][*value as usize];
+        let b = &PLAIN_BYTE_TABLES_4D[byte][*value as usize];
+        for lane in 0..4 {
+            reversed[lane] ^= a[lane];
+            plain[lane] ^= b[lane];
+        }
+    }
+    (reversed, plain)
+}
+
+/// Dimension `lane` (0–3) of the Sobol point with the bit-reversed shuffled index `r`,
+/// bit-reversed.
+#[inline(always)]
+fn sobol_lane_reversed(r: u32, lane: usize) -> u32 {
+    let bytes = r.to_le_bytes();
+    REVERSED_BYTE_TABLES_4D[0][bytes[0] as usize][lane]
+        ^ REVERSED_BYTE_TABLES_4D[1][bytes[1] as usize][lane]
+        ^ REVERSED_BYTE_TABLES_4D[2][bytes[2] as usize][lane]
+        ^ REVERSED_BYTE_TABLES_4D[3][bytes[3] as usize][lane]
+}
+
+/// Dimension `lane` (0–3) of the Sobol point with the bit-reversed shuffled index `r`.
+#[inline(always)]
+fn sobol_lane_plain(r: u32, lane: usize) -> u32 {
+    let bytes = r.to_le_bytes();
+    PLAIN_BYTE_TABLES_4D[0][bytes[0] as usize][lane]
+        ^ PLAIN_BYTE_TABLES_4D[1][bytes[1] as usize][lane]
+        ^ PLAIN_BYTE_TABLES_4D[2][bytes[2] as usize][lane]
+        ^ PLAIN_BYTE_TABLES_4D[3][bytes[3] as usize][lane]
 }
 
 /// The 21 bits below the 32 scrambled ones of an Owen-scrambled coordinate, for f64.
@@ -196,10 +288,40 @@ pub enum SobolScramble {
 /// assert!((0.0..1.0).contains(&y));
 /// assert!(PointSet::<f64>::sample(&owen, 0, 1024).is_err());
 /// ```
+///
+/// **Cost.** [`Sobol::new`] hashes the randomization words of the first 16 dimensions once, so
+/// that drawing a coordinate there costs no seed hash. [`Sequence`](crate::Sequence) steps the
+/// first 16 dimensions from point `i − 1` to point `i` with one XOR each (the same values as
+/// random access, see [`PointSet::sample_in_sequence`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Sobol {
     scramble: SobolScramble,
     seed: u64,
+    /// The randomization word of dimensions `0..16`: the 64-bit shift for
+    /// [`SobolScramble::DigitalShift`], the Owen seed for [`SobolScramble::Owen`], 0 for none.
+    words: [u64; STEPPED_DIMENSIONS],
+}
+
+/// The 64-bit digital shift of `dimension`.
+#[inline(always)]
+const fn shift_word(seed: u64, dimension: u32) -> u64 {
+    hash3(seed, 0x5eed_5417, dimension as u64)
+}
+
+/// The 64-bit Owen scramble seed of `dimension`.
+#[inline(always)]
+const fn owen_word(seed: u64, dimension: u32) -> u64 {
+    hash3(seed, 0x0e3e_5c7a, dimension as u64)
+}
+
+/// The randomization word of `dimension` (see [`Sobol`]'s `words`).
+#[inline(always)]
+const fn randomization_word(scramble: SobolScramble, seed: u64, dimension: u32) -> u64 {
+    match scramble {
+        SobolScramble::None => 0,
+        SobolScramble::DigitalShift => shift_word(seed, dimension),
+        SobolScramble::Owen => owen_word(seed, dimension),
+    }
 }
 
 impl Sobol {
@@ -207,7 +329,17 @@ impl Sobol {
     /// scramble (ignored by [`SobolScramble::None`]).
     #[inline]
     pub const fn new(scramble: SobolScramble, seed: u64) -> Self {
-        Self { scramble, seed }
+        let mut words = [0u64; STEPPED_DIMENSIONS];
+        let mut d = 0;
+        while d < STEPPED_DIMENSIONS {
+            words[d] = randomization_word(scramble, seed, d as u32);
+            d += 1;
+        }
+        Self {
+            scramble,
+            seed,
+            words,
+        }
     }
 
     /// The randomization.
@@ -230,12 +362,7 @@ impl Sobol {
     /// ```
     #[inline]
     pub fn unscrambled_u32(index: u32, dimension: u32) -> Result<u32, QmcError> {
-        if dimension >= SOBOL_DIMENSIONS {
-            return Err(QmcError::DimensionOutOfRange {
-                dimension,
-                limit: SOBOL_DIMENSIONS,
-            });
-        }
+        check_dimension(dimension)?;
         Ok(sobol_u32_unchecked(index, dimension as usize))
     }
 
@@ -244,40 +371,58 @@ impl Sobol {
     #[inline]
     pub fn sample_u32(&self, index: u32, dimension: u32) -> Result<u32, QmcError> {
         let x = Self::unscrambled_u32(index, dimension)?;
+        let word = self.word(dimension);
         Ok(match self.scramble {
             SobolScramble::None => x,
-            SobolScramble::DigitalShift => x ^ (self.shift(dimension) >> 32) as u32,
-            SobolScramble::Owen => nested_uniform_scramble(x, seed32(self.owen_seed(dimension))),
+            SobolScramble::DigitalShift => x ^ (word >> 32) as u32,
+            SobolScramble::Owen => nested_uniform_scramble(x, seed32(word)),
         })
     }
 
+    /// The randomization word of `dimension`, from the table for the first 16.
     #[inline(always)]
-    fn shift(&self, dimension: u32) -> u64 {
-        hash3(self.seed, 0x5eed_5417, dimension as u64)
+    fn word(&self, dimension: u32) -> u64 {
+        match self.words.get(dimension as usize) {
+            Some(word) => *word,
+            None => randomization_word(self.scramble, self.seed, dimension),
+        }
     }
 
+    /// Randomizes the unscrambled value `x` of `dimension` (`reversed` = its bit reversal).
     #[inline(always)]
-    fn owen_seed(&self, dimension: u32) -> u64 {
-        hash3(self.seed, 0x0e3e_5c7a, dimension as u64)
+    fn randomize<F: Float>(&self, x: u32, reversed: u32, dimension: u32) -> F {
+        match self.scramble {
+            SobolScramble::None => F::from_canonical_u32(x),
+            SobolScramble::DigitalShift => {
+                let shift = self.word(dimension);
+                to_unit(x ^ (shift >> 32) as u32, || shift)
+            }
+            SobolScramble::Owen => {
+                let seed = self.word(dimension);
+                to_unit(laine_karras(reversed, seed32(seed)).reverse_bits(), || {
+                    owen_low_bits(x, seed)
+                })
+            }
+        }
     }
 
     /// Point `index` in `dimension` as `F`, with the index as `u32` (no range check needed).
     #[inline]
     pub fn sample_f<F: Float>(&self, index: u32, dimension: u32) -> Result<F, QmcError> {
         let x = Self::unscrambled_u32(index, dimension)?;
-        Ok(match self.scramble {
-            SobolScramble::None => F::from_canonical_u32(x),
-            SobolScramble::DigitalShift => {
-                let shift = self.shift(dimension);
-                to_unit(x ^ (shift >> 32) as u32, || shift)
-            }
-            SobolScramble::Owen => {
-                let seed = self.owen_seed(dimension);
-                to_unit(nested_uniform_scramble(x, seed32(seed)), || {
-                    owen_low_bits(x, seed)
-                })
-            }
+        Ok(self.randomize(x, x.reverse_bits(), dimension))
+    }
+}
+
+#[inline(always)]
+const fn check_dimension(dimension: u32) -> Result<(), QmcError> {
+    if dimension >= SOBOL_DIMENSIONS {
+        Err(QmcError::DimensionOutOfRange {
+            dimension,
+            limit: SOBOL_DIMENSIONS,
         })
+    } else {
+        Ok(())
     }
 }
 
@@ -305,11 +450,31 @@ impl<F: Float> PointSet<F> for Sobol {
     fn sample(&self, index: u64, dimension: u32) -> Result<F, QmcError> {
         self.sample_f(checked_index(index)?, dimension)
     }
+    /// Steps dimensions `0..16` from the cursor's point `index − 1` with one XOR: index
+    /// `i` differs from `i − 1` in bits `0..=t`, `t` = trailing zeros of `i`, so
+    /// `x_d(i) = x_d(i − 1) ⊕ (v_{d,0} ⊕ … ⊕ v_{d,t})`, one precomputed word (the same single
+    /// XOR per point as a Gray-code walk, in natural order). Any other index is evaluated
+    /// from scratch.
+    #[inline]
+    fn sample_in_sequence(
+        &self,
+        index: u64,
+        dimension: u32,
+        cursor: &mut SequenceCursor,
+    ) -> Result<F, QmcError> {
+        let index = checked_index(index)?;
+        check_dimension(dimension)?;
+        let (x, reversed) = unscrambled_in_sequence(index, dimension as usize, cursor);
+        Ok(self.randomize(x, reversed, dimension))
+    }
     #[inline]
     fn reseeded(&self, seed: u64) -> Self {
         Self::new(self.scramble, seed)
     }
 }
+
+/// The number of leading sets of four dimensions whose seeds [`OwenSobol`] keeps at hand.
+const CACHED_SETS: usize = 4;
 
 /// The padded Owen-scrambled Sobol sampler of Burley (2020, "Practical Hash-based Owen
 /// Scrambling"): every dimension `u32` is available, and 2³² points.
@@ -328,6 +493,10 @@ impl<F: Float> PointSet<F> for Sobol {
 /// [`OwenSobol::sample_4d`] computes a whole set of four with one index shuffle and four byte
 /// lookups; it returns exactly what four [`OwenSobol::sample_f`] calls return.
 ///
+/// **Cost.** [`OwenSobol::new`] hashes the seeds of dimensions `0..16` (four sets) once, so
+/// points there cost no seed hash; the tables are indexed by the bit-reversed shuffled index
+/// and hold bit-reversed values, which saves two of the four bit reversals per coordinate.
+///
 /// ```
 /// use mc_qmc::{OwenSobol, PointSet};
 /// let pixel = OwenSobol::new(0x1234);
@@ -341,6 +510,22 @@ impl<F: Float> PointSet<F> for Sobol {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct OwenSobol {
     seed: u64,
+    /// The index-shuffle seeds of sets `0..CACHED_SETS`.
+    set_seeds: [u32; CACHED_SETS],
+    /// The value-scramble seeds of dimensions `0..4·CACHED_SETS`.
+    dimension_seeds: [u64; 4 * CACHED_SETS],
+}
+
+/// The index-shuffle seed of `set`.
+#[inline(always)]
+const fn set_seed(seed: u64, set: u32) -> u32 {
+    seed32(hash3(seed, 0x0051_ff1e, set as u64))
+}
+
+/// The value-scramble seed of `dimension`: one hash of the seed, then a cheap per-dimension mix.
+#[inline(always)]
+const fn dimension_seed(seed: u64, dimension: u32) -> u64 {
+    mix64(seed ^ 0x0e3e_5c7a_0000_0000 ^ (dimension as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15))
 }
 
 impl OwenSobol {
@@ -348,7 +533,23 @@ impl OwenSobol {
     /// randomizations.
     #[inline]
     pub const fn new(seed: u64) -> Self {
-        Self { seed }
+        let mut set_seeds = [0u32; CACHED_SETS];
+        let mut set = 0;
+        while set < CACHED_SETS {
+            set_seeds[set] = set_seed(seed, set as u32);
+            set += 1;
+        }
+        let mut dimension_seeds = [0u64; 4 * CACHED_SETS];
+        let mut dimension = 0;
+        while dimension < 4 * CACHED_SETS {
+            dimension_seeds[dimension] = self::dimension_seed(seed, dimension as u32);
+            dimension += 1;
+        }
+        Self {
+            seed,
+            set_seeds,
+            dimension_seeds,
+        }
     }
 
     /// The seed.
@@ -357,35 +558,41 @@ impl OwenSobol {
         self.seed
     }
 
+    /// The bit-reversed shuffled index `R(π_set(index)) = LK(R(index), h(seed, set))`.
     #[inline(always)]
-    fn shuffled_index(&self, index: u32, set: u32) -> u32 {
-        nested_uniform_scramble(index, seed32(hash3(self.seed, 0x0051_ff1e, set as u64)))
+    fn reversed_shuffled_index(&self, index: u32, set: u32) -> u32 {
+        let seed = match self.set_seeds.get(set as usize) {
+            Some(seed) => *seed,
+            None => set_seed(self.seed, set),
+        };
+        laine_karras(index.reverse_bits(), seed)
     }
 
     #[inline(always)]
     fn dimension_seed(&self, dimension: u32) -> u64 {
-        // One hash of the seed, then a cheap per-dimension mix: keeps the 4D batch fast.
-        mix64(
-            self.seed
-                ^ 0x0e3e_5c7a_0000_0000
-                ^ (dimension as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15),
-        )
+        match self.dimension_seeds.get(dimension as usize) {
+            Some(seed) => *seed,
+            None => dimension_seed(self.seed, dimension),
+        }
     }
 
     /// The 32-bit scrambled value of point `index` in `dimension`.
     #[inline]
     pub fn sample_u32(&self, index: u32, dimension: u32) -> u32 {
-        let x = sobol_4d_u32(self.shuffled_index(index, dimension >> 2))[(dimension & 3) as usize];
-        nested_uniform_scramble(x, seed32(self.dimension_seed(dimension)))
+        let r = self.reversed_shuffled_index(index, dimension >> 2);
+        let reversed = sobol_lane_reversed(r, (dimension & 3) as usize);
+        laine_karras(reversed, seed32(self.dimension_seed(dimension))).reverse_bits()
     }
 
     /// Point `index` in `dimension` as `F` (infallible: every `u32` index and dimension).
     #[inline]
     pub fn sample_f<F: Float>(&self, index: u32, dimension: u32) -> F {
-        let x = sobol_4d_u32(self.shuffled_index(index, dimension >> 2))[(dimension & 3) as usize];
+        let r = self.reversed_shuffled_index(index, dimension >> 2);
+        let lane = (dimension & 3) as usize;
         let seed = self.dimension_seed(dimension);
-        to_unit(nested_uniform_scramble(x, seed32(seed)), || {
-            owen_low_bits(x, seed)
+        let reversed = sobol_lane_reversed(r, lane);
+        to_unit(laine_karras(reversed, seed32(seed)).reverse_bits(), || {
+            owen_low_bits(sobol_lane_plain(r, lane), seed)
         })
     }
 
@@ -393,19 +600,23 @@ impl OwenSobol {
     /// [`OwenSobol::sample_f`] calls.
     #[inline]
     pub fn sample_4d<F: Float>(&self, index: u32, set: u32) -> [F; 4] {
-        let x = sobol_4d_u32(self.shuffled_index(index, set));
+        let (reversed, plain) =
+            sobol_4d_from_reversed_index(self.reversed_shuffled_index(index, set));
         let base = set.wrapping_mul(4);
-        let seeds = [
-            self.dimension_seed(base),
-            self.dimension_seed(base.wrapping_add(1)),
-            self.dimension_seed(base.wrapping_add(2)),
-            self.dimension_seed(base.wrapping_add(3)),
-        ];
+        let seeds = match self.dimension_seeds.get(base as usize..base as usize + 4) {
+            Some(&[a, b, c, d]) => [a, b, c, d],
+            _ => [
+                dimension_seed(self.seed, base),
+                dimension_seed(self.seed, base.wrapping_add(1)),
+                dimension_seed(self.seed, base.wrapping_add(2)),
+                dimension_seed(self.seed, base.wrapping_add(3)),
+            ],
+        };
         let mut out = [F::ZERO; 4];
         for lane in 0..4 {
             out[lane] = to_unit(
-                nested_uniform_scramble(x[lane], seed32(seeds[lane])),
-                || owen_low_bits(x[lane], seeds[lane]),
+                laine_karras(reversed[lane], seed32(seeds[lane])).reverse_bits(),
+                || owen_low_bits(plain[lane], seeds[lane]),
             );
         }
         out
@@ -437,10 +648,18 @@ mod tests {
 
     #[test]
     fn byte_tables_agree_with_the_bit_loop() {
+        // The tables take the bit-reversed index.
         for index in [0u32, 1, 2, 3, 255, 256, 0x1234_5678, u32::MAX, 0x8000_0000] {
-            let batch = sobol_4d_u32(index);
-            for (d, value) in batch.iter().enumerate() {
-                assert_eq!(*value, sobol_u32_unchecked(index, d));
+            let (reversed, plain) = sobol_4d_from_reversed_index(index.reverse_bits());
+            for d in 0..4 {
+                let expected = sobol_u32_unchecked(index, d);
+                assert_eq!(plain[d], expected);
+                assert_eq!(reversed[d], expected.reverse_bits());
+                assert_eq!(sobol_lane_plain(index.reverse_bits(), d), expected);
+                assert_eq!(
+                    sobol_lane_reversed(index.reverse_bits(), d),
+                    expected.reverse_bits()
+                );
             }
         }
     }

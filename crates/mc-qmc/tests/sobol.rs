@@ -1,7 +1,9 @@
 //! Sobol: published reference values, the (0, m, 2)-net property, scrambles, 4D batches.
 
-use mc_core::Float;
-use mc_qmc::{OwenSobol, PointSet, QmcError, SOBOL_DIMENSIONS, Sobol, SobolScramble};
+use mc_core::{Float, UniformSource};
+use mc_qmc::{
+    OwenSobol, PointSet, QmcError, SOBOL_DIMENSIONS, Sequence, SequenceCursor, Sobol, SobolScramble,
+};
 
 /// The largest m checked for the net property: all m ≤ 16 in release, m ≤ 12 in debug.
 const MAX_M: u32 = if cfg!(debug_assertions) { 12 } else { 16 };
@@ -320,5 +322,200 @@ fn seeds_decorrelate() {
     assert_ne!(
         OwenSobol::new(1).sample_u32(5, 3),
         OwenSobol::new(2).sample_u32(5, 3)
+    );
+}
+
+/// FNV-1a over the little-endian bytes of `x`.
+fn fingerprint(hash: &mut u64, x: u64) {
+    for byte in x.to_le_bytes() {
+        *hash ^= u64::from(byte);
+        *hash = hash.wrapping_mul(0x0100_0000_01b3);
+    }
+}
+
+const FINGERPRINT_START: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// The indices and dimensions the fingerprints cover: a prefix, the edges of the index range,
+/// the 16 dimensions with precomputed seeds and stepping, and some beyond.
+fn fingerprint_grid() -> (Vec<u32>, Vec<u32>) {
+    let indices = (0..256u32)
+        .chain([
+            1000,
+            65535,
+            65536,
+            1 << 20,
+            0x1234_5678,
+            u32::MAX - 1,
+            u32::MAX,
+        ])
+        .collect();
+    let dimensions = (0..20).chain([99, 1023]).collect();
+    (indices, dimensions)
+}
+
+#[test]
+fn values_are_those_of_the_reference_implementation() {
+    // Fingerprints of the values before seed caching, reversed tables and stepping were added
+    // (the plain per-point evaluation): every later speed-up must keep every bit.
+    let (indices, dimensions) = fingerprint_grid();
+    let expected = [
+        (SobolScramble::None, 0x05f0_14fb_12ff_5b61u64),
+        (SobolScramble::DigitalShift, 0x5e5c_d450_9f65_b92d),
+        (SobolScramble::Owen, 0xa068_ae3d_7f8d_0930),
+    ];
+    for (scramble, want) in expected {
+        let set = Sobol::new(scramble, 7);
+        let mut hash = FINGERPRINT_START;
+        for &index in &indices {
+            for &dimension in &dimensions {
+                fingerprint(
+                    &mut hash,
+                    u64::from(set.sample_u32(index, dimension).unwrap()),
+                );
+                let single: f32 = set.sample_f(index, dimension).unwrap();
+                fingerprint(&mut hash, u64::from(single.to_bits()));
+                let double: f64 = set.sample_f(index, dimension).unwrap();
+                fingerprint(&mut hash, double.to_bits());
+            }
+        }
+        assert_eq!(hash, want, "{scramble:?}");
+    }
+
+    let padded = OwenSobol::new(7);
+    let mut padded_dimensions = dimensions.clone();
+    padded_dimensions.extend([u32::MAX - 3, u32::MAX]);
+    let mut hash = FINGERPRINT_START;
+    for &index in &indices {
+        for &dimension in &padded_dimensions {
+            fingerprint(&mut hash, u64::from(padded.sample_u32(index, dimension)));
+            fingerprint(
+                &mut hash,
+                u64::from(padded.sample_f::<f32>(index, dimension).to_bits()),
+            );
+            fingerprint(
+                &mut hash,
+                padded.sample_f::<f64>(index, dimension).to_bits(),
+            );
+        }
+        for set in [0u32, 1, 3, 4, 9, u32::MAX / 4] {
+            let single: [f32; 4] = padded.sample_4d(index, set);
+            for value in single {
+                fingerprint(&mut hash, u64::from(value.to_bits()));
+            }
+            let double: [f64; 4] = padded.sample_4d(index, set);
+            for value in double {
+                fingerprint(&mut hash, value.to_bits());
+            }
+        }
+    }
+    assert_eq!(hash, 0xf5d0_62be_389e_158c, "OwenSobol");
+
+    let mut hash = FINGERPRINT_START;
+    let mut source = Sequence::new(Sobol::new(SobolScramble::Owen, 3));
+    for index in (0..300u64).chain(100_000..100_010).chain(7..9) {
+        source.start_sample(index);
+        for _ in 0..20 {
+            let x: f64 = source.next_1d();
+            fingerprint(&mut hash, x.to_bits());
+        }
+    }
+    assert_eq!(hash, 0xc0aa_26da_9654_6ae6, "Sequence");
+}
+
+/// Reads `dimensions` coordinates of each index from a sequence and compares them bit for bit
+/// with random access.
+fn assert_sequence_matches<F: Float>(
+    source: &mut Sequence<Sobol>,
+    set: &Sobol,
+    indices: impl Iterator<Item = u64>,
+    dimensions: u32,
+) {
+    for index in indices {
+        source.start_sample(index);
+        for dimension in 0..dimensions {
+            let stepped: F = source.try_next_1d().unwrap();
+            let direct: F = set.sample_f(index as u32, dimension).unwrap();
+            assert!(
+                stepped.into_f64().to_bits() == direct.into_f64().to_bits(),
+                "{:?}: index {index}, dimension {dimension}",
+                set.scramble()
+            );
+        }
+    }
+}
+
+fn stepping_equals_random_access<F: Float>() {
+    for scramble in [
+        SobolScramble::None,
+        SobolScramble::DigitalShift,
+        SobolScramble::Owen,
+    ] {
+        let set = Sobol::new(scramble, 0x5eed);
+        // The first 2¹⁶ points in order, in the 16 stepped dimensions and 4 beyond.
+        let mut source = Sequence::new(set);
+        assert_sequence_matches::<F>(&mut source, &set, 0..1 << 16, 20);
+        // Seeks: forward, back, the same point twice, the end of the range, then in order again.
+        assert_sequence_matches::<F>(&mut source, &set, (1 << 20)..(1 << 20) + 300, 20);
+        assert_sequence_matches::<F>(&mut source, &set, [5, 5, 6, 3, 4].into_iter(), 20);
+        let end = u64::from(u32::MAX);
+        assert_sequence_matches::<F>(&mut source, &set, end - 300..=end, 20);
+        assert_sequence_matches::<F>(&mut source, &set, 0..300, 20);
+        // Some dimensions skipped for a while: they are re-evaluated, not stepped from stale
+        // points.
+        assert_sequence_matches::<F>(&mut source, &set, 300..400, 3);
+        assert_sequence_matches::<F>(&mut source, &set, 400..500, 20);
+        // Skipping dimensions inside a point.
+        for index in 500..600u64 {
+            source.start_sample(index);
+            source.skip_to_dimension((index % 7) as u32);
+            let dimension = source.dimension();
+            let stepped: F = source.try_next_1d().unwrap();
+            let direct: F = set.sample_f(index as u32, dimension).unwrap();
+            assert!(stepped.into_f64().to_bits() == direct.into_f64().to_bits());
+        }
+        assert_sequence_matches::<F>(&mut source, &set, 600..700, 20);
+        assert_eq!(source.error(), None);
+    }
+}
+
+#[test]
+fn stepping_equals_random_access_f32() {
+    stepping_equals_random_access::<f32>();
+}
+
+#[test]
+fn stepping_equals_random_access_f64() {
+    stepping_equals_random_access::<f64>();
+}
+
+#[test]
+fn a_cursor_never_changes_a_value() {
+    // One cursor shared by point sets with different scrambles and seeds.
+    let mut cursor = SequenceCursor::new();
+    let sets = [
+        Sobol::new(SobolScramble::Owen, 1),
+        Sobol::new(SobolScramble::DigitalShift, 2),
+        Sobol::new(SobolScramble::Owen, 3),
+    ];
+    for index in 0..2000u64 {
+        for (k, set) in sets.iter().enumerate() {
+            for dimension in 0..18 {
+                let stepped: f64 = set
+                    .sample_in_sequence(index + k as u64, dimension, &mut cursor)
+                    .unwrap();
+                let direct: f64 = set.sample(index + k as u64, dimension).unwrap();
+                assert_eq!(stepped.to_bits(), direct.to_bits());
+            }
+        }
+    }
+    // Range errors are reported as by `sample`.
+    let set = Sobol::new(SobolScramble::Owen, 1);
+    assert_eq!(
+        PointSet::<f64>::sample_in_sequence(&set, 1 << 32, 0, &mut cursor),
+        PointSet::<f64>::sample(&set, 1 << 32, 0)
+    );
+    assert_eq!(
+        PointSet::<f64>::sample_in_sequence(&set, 0, SOBOL_DIMENSIONS, &mut cursor),
+        PointSet::<f64>::sample(&set, 0, SOBOL_DIMENSIONS)
     );
 }
