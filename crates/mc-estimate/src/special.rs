@@ -1,4 +1,5 @@
-//! Quantiles of the normal and Student-t distributions, for confidence intervals (libm only).
+//! Quantiles of the normal and Student-t distributions, for confidence intervals (mc-core's
+//! kernels for ln, ln_1p and exp; libm for erfc and the rest).
 
 /// Φ⁻¹(p) for p in (0, 1): Acklam's rational approximation (relative error 1.15e-9), then one
 /// Halley step on Φ(x) − p with Φ from erfc, which brings it to a few ulps.
@@ -34,7 +35,7 @@ pub fn normal_quantile(p: f64) -> f64 {
     ];
     const LOW: f64 = 0.02425;
     let x = if p < LOW {
-        let q = libm::sqrt(-2.0 * libm::log(p));
+        let q = libm::sqrt(-2.0 * mc_core::kernels::ln_f64(p));
         (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
             / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
     } else if p <= 1.0 - LOW {
@@ -43,13 +44,13 @@ pub fn normal_quantile(p: f64) -> f64 {
         (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
             / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
     } else {
-        let q = libm::sqrt(-2.0 * libm::log1p(-p));
+        let q = libm::sqrt(-2.0 * mc_core::kernels::ln_1p_f64(-p));
         -(((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
             / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
     };
     // Halley refinement: e = Φ(x) − p, u = e·√(2π)·exp(x²/2).
     let e = 0.5 * libm::erfc(-x / core::f64::consts::SQRT_2) - p;
-    let u = e * libm::sqrt(2.0 * core::f64::consts::PI) * libm::exp(x * x / 2.0);
+    let u = e * libm::sqrt(2.0 * core::f64::consts::PI) * mc_core::kernels::exp_f64(x * x / 2.0);
     x - u / (1.0 + x * u / 2.0)
 }
 
