@@ -94,6 +94,9 @@ pub trait Float:
     /// [`crate::kernels::ln_1p`] for this type.
     #[doc(hidden)]
     fn kernel_ln_1p(self) -> Self;
+    /// [`crate::kernels::sqrt`] for this type.
+    #[doc(hidden)]
+    fn kernel_sqrt(self) -> Self;
     /// [`crate::kernels::ln_1p_wide`] for this type.
     #[doc(hidden)]
     fn kernel_ln_1p_wide(self) -> f64;
@@ -124,8 +127,12 @@ pub trait Float:
 
 macro_rules! impl_float {
     ($t:ident, $bits:ty, $signed:ty, $vec2:ty, $vec3:ty, $digits:expr,
-     $ln_1p:path, $ln_1p_wide:path, $ln:path, $exp:path, $exp_m1:path, $sin_cos_turns:path) => {
+     $sqrt:path, $ln_1p:path, $ln_1p_wide:path, $ln:path, $exp:path, $exp_m1:path, $sin_cos_turns:path) => {
         impl Float for $t {
+            #[inline(always)]
+            fn kernel_sqrt(self) -> Self {
+                $sqrt(self)
+            }
             #[inline(always)]
             fn kernel_ln_1p_wide(self) -> f64 {
                 $ln_1p_wide(self)
@@ -230,6 +237,7 @@ impl_float!(
     glam::Vec2,
     glam::Vec3,
     24,
+    kernels::sqrt_f32,
     kernels::ln_1p_f32,
     kernels::ln_1p_wide_f32,
     kernels::ln_f32,
@@ -244,6 +252,7 @@ impl_float!(
     glam::DVec2,
     glam::DVec3,
     53,
+    kernels::sqrt_f64,
     kernels::ln_1p_f64,
     kernels::ln_1p_f64,
     kernels::ln_f64,

@@ -7,6 +7,7 @@
 //! | [`exp`] `eˣ` | every `x` | ≤ 1 ulp | < 1 ulp |
 //! | [`exp_m1`] `eˣ − 1` | every `x` | ≤ 2 ulp | < 1 ulp |
 //! | [`sin_cos_turns`] `(sin 2πt, cos 2πt)` | `|t| ≤ 2⁴⁰` | ≤ 1 ulp | < 1 ulp |
+//! | [`sqrt`] `√x` | `x ≥ 0` | correctly rounded | correctly rounded |
 //!
 //! "ulp" is the spacing of `F` at the true result; the f64 bounds are measured on ≥ 10⁸
 //! inputs plus every edge and binade boundary against a double-double reference, the f32 bounds
@@ -39,6 +40,43 @@
 //! ```
 
 use crate::Float;
+
+/// √x, correctly rounded (IEEE 754), NaN below −0.
+///
+/// With the `std` feature this is the compiler's square-root intrinsic, which a loop can
+/// vectorize (`sqrtps`/`sqrtpd`, `fsqrt` on aarch64); without it, libm's, which on x86-64 is
+/// the same instruction behind an inline-assembly barrier that stops vectorization. Both are
+/// correctly rounded, so the results are identical bit for bit.
+#[inline(always)]
+pub fn sqrt<F: Float>(x: F) -> F {
+    x.kernel_sqrt()
+}
+
+/// [`sqrt`] for f32.
+#[inline(always)]
+pub fn sqrt_f32(x: f32) -> f32 {
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        num_traits::Float::sqrt(x)
+    }
+}
+
+/// [`sqrt`] for f64.
+#[inline(always)]
+pub fn sqrt_f64(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        num_traits::Float::sqrt(x)
+    }
+}
 
 /// ln(1 + x) for `x > −1`; `ln_1p(−1) = −∞`, NaN below −1 and for NaN, `+∞` at `+∞`.
 /// `ln_1p(±0) = ±0`. Error: see the [module table](self).
@@ -473,6 +511,30 @@ mod tests {
         assert_eq!(exp_m1_f32(-0.0).to_bits(), (-0.0f32).to_bits());
         assert_eq!(exp_f32(100.0), f32::INFINITY);
         assert_eq!(ln_f32(f32::from_bits(1)), -103.27893);
+    }
+
+    #[test]
+    fn sqrt_is_libm_bit_for_bit() {
+        let mut bits = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..100_000 {
+            bits = bits
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            let x = f64::from_bits(bits >> 1);
+            let y = f32::from_bits((bits >> 33) as u32);
+            assert_eq!(
+                sqrt_f64(x).to_bits(),
+                num_traits::Float::sqrt(x).to_bits(),
+                "{x:e}"
+            );
+            assert_eq!(
+                sqrt_f32(y).to_bits(),
+                num_traits::Float::sqrt(y).to_bits(),
+                "{y:e}"
+            );
+        }
+        assert!(sqrt_f64(-1.0).is_nan());
+        assert_eq!(sqrt_f32(-0.0).to_bits(), (-0.0f32).to_bits());
     }
 
     fn ulps(a: f64, b: f64) -> f64 {

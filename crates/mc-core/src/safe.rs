@@ -16,7 +16,7 @@ use crate::Float;
 /// ```
 #[inline]
 pub fn safe_sqrt<F: Float>(x: F) -> F {
-    if x < F::ZERO { F::ZERO } else { x.sqrt() }
+    crate::kernels::sqrt(if x < F::ZERO { F::ZERO } else { x })
 }
 
 #[inline]

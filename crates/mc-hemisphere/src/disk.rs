@@ -151,7 +151,7 @@ impl<F: Float> Sampler<F> for ConcentricDisk {
 
     #[inline]
     fn invert(&self, p: F::Vec2) -> [F; 2] {
-        let r = (p.x() * p.x() + p.y() * p.y()).sqrt();
+        let r = kernels::sqrt(p.x() * p.x() + p.y() * p.y());
         concentric_invert(p.x(), p.y(), F::ONE - r)
     }
 
@@ -186,7 +186,7 @@ impl<F: Float> Sampler<F> for PolarDisk {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec2 {
-        let r = u[0].sqrt();
+        let r = kernels::sqrt(u[0]);
         let (sin_phi, cos_phi) = kernels::sin_cos_turns(u[1]);
         F::Vec2::new(r * cos_phi, r * sin_phi)
     }

@@ -130,7 +130,7 @@ impl<F: Float> Sampler<F> for CosineHemisphere {
     #[inline]
     fn invert(&self, w: F::Vec3) -> [F; 2] {
         let (x, y) = (w.x(), w.y());
-        let r = (x * x + y * y).sqrt();
+        let r = kernels::sqrt(x * x + y * y);
         let z = if w.z() > F::ZERO { w.z() } else { F::ZERO };
         concentric_invert(x, y, z * z / (F::ONE + r))
     }

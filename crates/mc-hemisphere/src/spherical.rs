@@ -24,7 +24,7 @@ pub fn cos_theta<F: Float, V: Vector3<F>>(w: V) -> F {
 /// ```
 #[inline]
 pub fn sin_theta<F: Float, V: Vector3<F>>(w: V) -> F {
-    let s = (w.x() * w.x() + w.y() * w.y()).sqrt();
+    let s = mc_core::kernels::sqrt(w.x() * w.x() + w.y() * w.y());
     if s > F::ONE { F::ONE } else { s }
 }
 

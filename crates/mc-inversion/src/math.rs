@@ -1,9 +1,9 @@
-//! f64 math through mc-core's kernels (and libm's correctly rounded `sqrt`), never `std`'s
+//! f64 math through mc-core's kernels (its `sqrt` is correctly rounded, with or without `std`), never `std`'s
 //! inherent methods, so that results are identical with and without `std`.
 
 #[inline(always)]
 pub(crate) fn sqrt(x: f64) -> f64 {
-    num_traits::Float::sqrt(x)
+    mc_core::kernels::sqrt_f64(x)
 }
 #[inline(always)]
 pub(crate) fn exp(x: f64) -> f64 {
