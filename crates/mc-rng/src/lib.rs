@@ -9,7 +9,13 @@
 //! - Uniform floats take the top 24 (f32) or 53 (f64) bits × 2⁻²⁴ or 2⁻⁵³: exact, evenly
 //!   spaced, and never 1.0. [`Pcg32::uniform_open`] is the (0, 1] variant.
 //! - [`Pcg32::bounded_u32`] draws unbiased integers in `[0, n)` (Lemire's method).
-//! - It implements rand_core 0.10's `TryRng` (hence `Rng`) and `SeedableRng`, and
+//! - Calls that draw several outputs (`next_u64`, f64 uniforms, points, slices) compute the
+//!   successive states from the current one in parallel: one multiply-add of serial
+//!   dependency per call, and 4 independent chains for slices; the same values as stepping.
+//! - [`Pcg32Lanes`] ([`Pcg32x4`]) serves `N` independent PCG32 streams in turn, for filling
+//!   slices without any serial dependency between lanes; it is a different sequence from
+//!   [`Pcg32`]'s.
+//! - Both implement rand_core 0.10's `TryRng` (hence `Rng`) and `SeedableRng`, and
 //!   [`mc_core::UniformSource`].
 //!
 //! ```
@@ -25,8 +31,10 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+mod lanes;
 mod mix;
 mod pcg;
 
+pub use lanes::{Pcg32Lanes, Pcg32x4};
 pub use mix::mix64;
 pub use pcg::Pcg32;

@@ -7,13 +7,106 @@ use rand_core::{SeedableRng, TryRng};
 use crate::mix64;
 
 /// The LCG multiplier of PCG32, 0x5851f42d4c957f2d.
-const MULTIPLIER: u64 = 0x5851_f42d_4c95_7f2d;
+pub(crate) const MULTIPLIER: u64 = 0x5851_f42d_4c95_7f2d;
+
+/// The affine map of `k` LCG steps, `s ↦ aᵏ·s + Sₖ·c` with `Sₖ = 1 + a + … + aᵏ⁻¹`: both
+/// factors depend on `k` only, so they are compile-time constants and the increment `Sₖ·c`
+/// costs one multiplication per call (hoisted out of loops where `c` does not change).
+#[derive(Clone, Copy)]
+pub(crate) struct Jump {
+    /// `aᵏ`.
+    multiplier: u64,
+    /// `Sₖ = (aᵏ − 1)/(a − 1)`, computed as the sum so that it is exact modulo 2⁶⁴.
+    increment_factor: u64,
+}
+
+impl Jump {
+    /// No step: the identity.
+    const IDENTITY: Self = Self {
+        multiplier: 1,
+        increment_factor: 0,
+    };
+
+    /// One step: `s ↦ a·s + c`.
+    const ONE_STEP: Self = Self {
+        multiplier: MULTIPLIER,
+        increment_factor: 1,
+    };
+
+    /// `self`, then `next`: `s ↦ A₂·(A₁·s + S₁·c) + S₂·c`.
+    const fn then(self, next: Self) -> Self {
+        Self {
+            multiplier: next.multiplier.wrapping_mul(self.multiplier),
+            increment_factor: next
+                .multiplier
+                .wrapping_mul(self.increment_factor)
+                .wrapping_add(next.increment_factor),
+        }
+    }
+
+    /// The map of `steps` steps, by repeated squaring (compile time only).
+    pub(crate) const fn of(mut steps: usize) -> Self {
+        let mut result = Self::IDENTITY;
+        let mut power = Self::ONE_STEP;
+        while steps > 0 {
+            if steps & 1 == 1 {
+                result = result.then(power);
+            }
+            power = power.then(power);
+            steps >>= 1;
+        }
+        result
+    }
+
+    /// The maps of `offset`, `offset + stride`, …, `offset + (L − 1)·stride` steps.
+    pub(crate) const fn table<const L: usize>(stride: usize, offset: usize) -> [Self; L] {
+        let mut table = [Self::IDENTITY; L];
+        let step = Self::of(stride);
+        let mut current = Self::of(offset);
+        let mut index = 0;
+        while index < L {
+            table[index] = current;
+            current = current.then(step);
+            index += 1;
+        }
+        table
+    }
+
+    /// The state `steps` steps after `state` on the stream with increment `increment`.
+    #[inline(always)]
+    pub(crate) const fn apply(self, state: u64, increment: u64) -> u64 {
+        self.multiplier
+            .wrapping_mul(state)
+            .wrapping_add(self.increment_factor.wrapping_mul(increment))
+    }
+}
+
+/// The PCG-XSH-RR output function of one state: `rotr((s ⊕ s≫18)≫27, s≫59)`.
+#[inline(always)]
+pub(crate) const fn output(state: u64) -> u32 {
+    let xorshifted = (((state >> 18) ^ state) >> 27) as u32;
+    xorshifted.rotate_right((state >> 59) as u32)
+}
+
+/// How many values [`Pcg32::fill_uniform`] computes side by side (4 independent chains hide
+/// the multiply-add latency), and the number of outputs `try_fill_bytes` draws per state.
+const BLOCK: usize = 4;
+
+/// Up to this many outputs, [`Pcg32::uniform_array`] computes every state from the current
+/// one; beyond, the constants would no longer fit in registers and it fills in rounds.
+const DIRECT_OUTPUTS: usize = 8;
 
 /// PCG-XSH-RR 64/32: a 64-bit LCG state `s ← a·s + c` (c odd selects one of 2⁶³ streams),
 /// output `rotr((s ⊕ s≫18)≫27, s≫59)` taken from the state before the step.
 ///
 /// Period 2⁶⁴ per stream. Bit-identical to the reference C `pcg32_random_r` and to
 /// `rand_pcg::Pcg32`.
+///
+/// Calls that draw several outputs (`next_u64`, f64 uniforms, points) compute the successive
+/// states from the current one in parallel, `sₖ = aᵏ·s + Sₖ·c` (`Sₖ = 1 + a + … + aᵏ⁻¹`), so
+/// their serial dependency is one multiply-add per call, not one per output; slices walk 4
+/// interleaved sub-sequences with independent dependency chains. The values are the same as
+/// stepping one output at a time. For slices of independent streams, see [`crate::Pcg32Lanes`].
 ///
 /// ```
 /// use mc_rng::Pcg32;
@@ -88,21 +181,51 @@ impl Pcg32 {
         self.increment
     }
 
+    /// A generator with this exact state and increment (the increment must be odd).
+    #[inline]
+    pub(crate) const fn from_parts(state: u64, increment: u64) -> Self {
+        Self { state, increment }
+    }
+
     /// The next 32 random bits.
     #[inline]
     pub fn next_u32(&mut self) -> u32 {
         let old = self.state;
         self.state = old.wrapping_mul(MULTIPLIER).wrapping_add(self.increment);
-        let xorshifted = (((old >> 18) ^ old) >> 27) as u32;
-        xorshifted.rotate_right((old >> 59) as u32)
+        output(old)
+    }
+
+    /// The next `L` outputs, all computed from the current state in parallel: output `k`
+    /// comes from `aᵏ·s + Sₖ·c`, and the state becomes `aᴸ·s + Sᴸ·c`.
+    #[inline(always)]
+    fn next_u32_array<const L: usize>(&mut self) -> [u32; L] {
+        let jumps: [Jump; L] = const { Jump::table::<L>(1, 0) };
+        let (state, increment) = (self.state, self.increment);
+        self.state = const { Jump::of(L) }.apply(state, increment);
+        core::array::from_fn(|k| output(jumps[k].apply(state, increment)))
+    }
+
+    /// The next `L` pairs of outputs as 64-bit words, the first of each pair in the low half,
+    /// all computed from the current state in parallel.
+    #[inline(always)]
+    fn next_u64_array<const L: usize>(&mut self) -> [u64; L] {
+        let lows: [Jump; L] = const { Jump::table::<L>(2, 0) };
+        let highs: [Jump; L] = const { Jump::table::<L>(2, 1) };
+        let (state, increment) = (self.state, self.increment);
+        self.state = const { Jump::of(2 * L) }.apply(state, increment);
+        core::array::from_fn(|k| {
+            let low = u64::from(output(lows[k].apply(state, increment)));
+            let high = u64::from(output(highs[k].apply(state, increment)));
+            (high << 32) | low
+        })
     }
 
     /// The next 64 random bits: two outputs, the first in the low half (as rand_core does).
+    /// Both states are computed from the current one: one multiply-add of dependency.
     #[inline]
     pub fn next_u64(&mut self) -> u64 {
-        let low = u64::from(self.next_u32());
-        let high = u64::from(self.next_u32());
-        (high << 32) | low
+        let [word] = self.next_u64_array::<1>();
+        word
     }
 
     /// Jumps `delta` steps forward in O(log delta), modulo the period 2⁶⁴, so that
@@ -232,7 +355,9 @@ impl Pcg32 {
         self.uniform_array()
     }
 
-    /// A point in `[0, 1)^D`, coordinates drawn in order.
+    /// A point in `[0, 1)^D`, coordinates drawn in order: the same values as `D` calls of
+    /// [`Pcg32::uniform`]. Up to 8 outputs, every state is computed from the current one;
+    /// longer points go through [`Pcg32::fill_uniform`].
     ///
     /// ```
     /// let point: [f32; 5] = mc_rng::Pcg32::new(3, 4).uniform_array();
@@ -240,15 +365,100 @@ impl Pcg32 {
     /// ```
     #[inline]
     pub fn uniform_array<F: Float, const D: usize>(&mut self) -> [F; D] {
-        core::array::from_fn(|_| self.uniform())
+        if F::MANTISSA_DIGITS <= 32 {
+            if D <= DIRECT_OUTPUTS {
+                return self.next_u32_array::<D>().map(F::from_canonical_u32);
+            }
+        } else if 2 * D <= DIRECT_OUTPUTS {
+            return self.next_u64_array::<D>().map(F::from_canonical_u64);
+        }
+        let mut point = [F::ZERO; D];
+        self.fill_uniform(&mut point);
+        point
     }
 
-    /// Fills `out` with uniforms in `[0, 1)^d`, `d = out.len()`, in order.
+    /// Fills `out` with uniforms in `[0, 1)^d`, `d = out.len()`, in order: the same values as
+    /// `d` calls of [`Pcg32::uniform`].
+    ///
+    /// The stream is walked as 4 interleaved sub-sequences: their states `s, s₁, s₂, s₃` (or
+    /// `s, s₂, s₄, s₆` for f64, two outputs per value) are computed once from `s`, then each
+    /// jumps 4 values ahead per round with the same constant map, so the 4 dependency chains
+    /// are independent and each costs one multiply-add per value.
+    ///
+    /// ```
+    /// let mut rng = mc_rng::Pcg32::new(3, 4);
+    /// let mut again = rng.clone();
+    /// let mut buffer = [0.0f64; 7];
+    /// rng.fill_uniform(&mut buffer);
+    /// assert!(buffer.iter().all(|&x| x == again.uniform::<f64>()));
+    /// ```
     #[inline]
     pub fn fill_uniform<F: Float>(&mut self, out: &mut [F]) {
-        for x in out {
-            *x = self.uniform();
+        if F::MANTISSA_DIGITS <= 32 {
+            let (rounds, rest) = out.as_chunks_mut::<BLOCK>();
+            if !rounds.is_empty() {
+                let increment = self.increment;
+                let mut states = self.next_states::<1>();
+                let round_jump = const { Jump::of(BLOCK) };
+                let round_increment = round_jump.increment_factor.wrapping_mul(increment);
+                for round in rounds {
+                    for (x, state) in round.iter_mut().zip(&mut states) {
+                        *x = F::from_canonical_u32(output(*state));
+                        *state = round_jump
+                            .multiplier
+                            .wrapping_mul(*state)
+                            .wrapping_add(round_increment);
+                    }
+                }
+                self.state = states[0];
+            }
+            match rest {
+                [x] => *x = F::from_canonical_u32(self.next_u32()),
+                [x, y] => [*x, *y] = self.next_u32_array::<2>().map(F::from_canonical_u32),
+                [x, y, z] => {
+                    [*x, *y, *z] = self.next_u32_array::<3>().map(F::from_canonical_u32);
+                }
+                _ => {}
+            }
+        } else {
+            let (rounds, rest) = out.as_chunks_mut::<BLOCK>();
+            if !rounds.is_empty() {
+                let increment = self.increment;
+                let mut states = self.next_states::<2>();
+                let round_jump = const { Jump::of(2 * BLOCK) };
+                let round_increment = round_jump.increment_factor.wrapping_mul(increment);
+                for round in rounds {
+                    for (x, state) in round.iter_mut().zip(&mut states) {
+                        let first = *state;
+                        let second = first.wrapping_mul(MULTIPLIER).wrapping_add(increment);
+                        *state = round_jump
+                            .multiplier
+                            .wrapping_mul(first)
+                            .wrapping_add(round_increment);
+                        let low = u64::from(output(first));
+                        let high = u64::from(output(second));
+                        *x = F::from_canonical_u64((high << 32) | low);
+                    }
+                }
+                self.state = states[0];
+            }
+            match rest {
+                [x] => *x = F::from_canonical_u64(self.next_u64()),
+                [x, y] => [*x, *y] = self.next_u64_array::<2>().map(F::from_canonical_u64),
+                [x, y, z] => {
+                    [*x, *y, *z] = self.next_u64_array::<3>().map(F::from_canonical_u64);
+                }
+                _ => {}
+            }
         }
+    }
+
+    /// The states `s, s_STRIDE, s_2·STRIDE, s_3·STRIDE` of the 4 sub-sequences that
+    /// [`Pcg32::fill_uniform`] walks, all computed from the current state `s`.
+    #[inline(always)]
+    fn next_states<const STRIDE: usize>(&self) -> [u64; BLOCK] {
+        let jumps: [Jump; BLOCK] = const { Jump::table::<BLOCK>(STRIDE, 0) };
+        jumps.map(|jump| jump.apply(self.state, self.increment))
     }
 
     /// An unbiased integer in `[0, bound)`, by Lemire's multiply-and-reject method (2019):
@@ -307,16 +517,23 @@ impl TryRng for Pcg32 {
         Ok(Pcg32::next_u64(self))
     }
 
+    /// Little-endian outputs in order, as rand_pcg writes them; 4 outputs per state.
     #[inline]
     fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Infallible> {
-        let mut chunks = dst.chunks_exact_mut(4);
-        for chunk in &mut chunks {
-            chunk.copy_from_slice(&Pcg32::next_u32(self).to_le_bytes());
+        let (blocks, rest) = dst.as_chunks_mut::<{ 4 * BLOCK }>();
+        for block in blocks {
+            let outputs = self.next_u32_array::<BLOCK>();
+            for (bytes, word) in block.as_chunks_mut::<4>().0.iter_mut().zip(outputs) {
+                *bytes = word.to_le_bytes();
+            }
         }
-        let rest = chunks.into_remainder();
-        if !rest.is_empty() {
+        let (words, tail) = rest.as_chunks_mut::<4>();
+        for bytes in words {
+            *bytes = Pcg32::next_u32(self).to_le_bytes();
+        }
+        if !tail.is_empty() {
             let bytes = Pcg32::next_u32(self).to_le_bytes();
-            rest.copy_from_slice(&bytes[..rest.len()]);
+            tail.copy_from_slice(&bytes[..tail.len()]);
         }
         Ok(())
     }

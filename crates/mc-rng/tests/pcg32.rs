@@ -340,3 +340,131 @@ proptest! {
         prop_assert!(rng.bounded_u32(bound) < bound.get());
     }
 }
+
+/// PCG32 stepped one output at a time, written out independently of the library: the
+/// reference that the jump-ahead paths must reproduce bit for bit.
+struct Stepper {
+    state: u64,
+    increment: u64,
+}
+
+impl Stepper {
+    fn of(rng: &Pcg32) -> Self {
+        Self {
+            state: rng.state(),
+            increment: rng.increment(),
+        }
+    }
+
+    fn next_u32(&mut self) -> u32 {
+        let old = self.state;
+        self.state = old
+            .wrapping_mul(0x5851_f42d_4c95_7f2d)
+            .wrapping_add(self.increment);
+        let xorshifted = (((old >> 18) ^ old) >> 27) as u32;
+        xorshifted.rotate_right((old >> 59) as u32)
+    }
+
+    fn next_u64(&mut self) -> u64 {
+        let low = u64::from(self.next_u32());
+        (u64::from(self.next_u32()) << 32) | low
+    }
+
+    fn f32(&mut self) -> f32 {
+        (self.next_u32() >> 8) as f32 / 16_777_216.0
+    }
+
+    fn f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / 9_007_199_254_740_992.0
+    }
+}
+
+/// Checks every multi-output call against [`Stepper`], leaving both at the same state.
+fn check_jump_ahead_against_stepping(state: u64, stream: u64) {
+    let mut ours = Pcg32::new(state, stream);
+    let mut reference = Stepper::of(&ours);
+    for _ in 0..100 {
+        assert_eq!(ours.next_u64(), reference.next_u64());
+        assert_eq!(ours.uniform::<f64>(), reference.f64());
+        assert_eq!(ours.uniform::<f32>(), reference.f32());
+        assert_eq!(ours.uniform_2d::<f32>(), [reference.f32(), reference.f32()]);
+        assert_eq!(ours.uniform_2d::<f64>(), [reference.f64(), reference.f64()]);
+        let point: [f32; 3] = ours.uniform_3d();
+        assert_eq!(point, [reference.f32(), reference.f32(), reference.f32()]);
+        let point: [f64; 3] = ours.uniform_3d();
+        assert_eq!(point, [reference.f64(), reference.f64(), reference.f64()]);
+        let open: f64 = ours.uniform_open();
+        assert_eq!(
+            open,
+            ((reference.next_u64() >> 11) + 1) as f64 / 9_007_199_254_740_992.0
+        );
+        assert_eq!(ours.state(), reference.state);
+    }
+    macro_rules! arrays {
+        ($($d:literal)*) => {$(
+            let point: [f32; $d] = ours.uniform_array();
+            let expected: [f32; $d] = core::array::from_fn(|_| reference.f32());
+            assert_eq!(point, expected, "f32 D = {}", $d);
+            let point: [f64; $d] = ours.uniform_array();
+            let expected: [f64; $d] = core::array::from_fn(|_| reference.f64());
+            assert_eq!(point, expected, "f64 D = {}", $d);
+            assert_eq!(ours.state(), reference.state);
+        )*};
+    }
+    arrays!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 16 17 33 100);
+    for length in 0..=41 {
+        let mut narrow = vec![0.0f32; length];
+        ours.fill_uniform(&mut narrow);
+        let expected: Vec<f32> = (0..length).map(|_| reference.f32()).collect();
+        assert_eq!(narrow, expected, "f32 length {length}");
+        let mut wide = vec![0.0f64; length];
+        ours.fill_uniform(&mut wide);
+        let expected: Vec<f64> = (0..length).map(|_| reference.f64()).collect();
+        assert_eq!(wide, expected, "f64 length {length}");
+        let mut bytes = vec![0u8; length];
+        Rng::fill_bytes(&mut ours, &mut bytes);
+        let mut expected = Vec::new();
+        while expected.len() < length {
+            expected.extend_from_slice(&reference.next_u32().to_le_bytes());
+        }
+        expected.truncate(length);
+        assert_eq!(bytes, expected, "bytes length {length}");
+        assert_eq!(ours.state(), reference.state);
+    }
+}
+
+#[test]
+fn multi_output_calls_equal_stepping_one_output_at_a_time() {
+    for (state, stream) in [(42, 54), (0, 0), (u64::MAX, u64::MAX), (1 << 63, 12345)] {
+        check_jump_ahead_against_stepping(state, stream);
+    }
+}
+
+/// The stepping reference itself agrees with the published outputs, so the comparison above
+/// is against PCG32 and not against a second copy of a mistake.
+#[test]
+fn the_stepping_reference_matches_the_reference_outputs() {
+    let mut reference = Stepper::of(&Pcg32::new(42, 54));
+    let outputs: [u32; 6] = core::array::from_fn(|_| reference.next_u32());
+    assert_eq!(outputs, REFERENCE_42_54);
+}
+
+proptest! {
+    #[test]
+    fn jump_ahead_equals_stepping_for_any_seed(state: u64, stream: u64, length in 0usize..64) {
+        let mut ours = Pcg32::new(state, stream);
+        let mut reference = Stepper::of(&ours);
+        let mut narrow = vec![0.0f32; length];
+        ours.fill_uniform(&mut narrow);
+        let mut wide = vec![0.0f64; length];
+        ours.fill_uniform(&mut wide);
+        for x in narrow {
+            prop_assert_eq!(x, reference.f32());
+        }
+        for x in wide {
+            prop_assert_eq!(x, reference.f64());
+        }
+        prop_assert_eq!(ours.next_u64(), reference.next_u64());
+        prop_assert_eq!(ours.state(), reference.state);
+    }
+}
