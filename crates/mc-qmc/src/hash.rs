@@ -30,15 +30,40 @@ pub(crate) const fn seed32(bits: u64) -> u32 {
     (bits >> 32) as u32 ^ bits as u32
 }
 
+/// The seed of a [`laine_karras`] permutation together with its odd multiplier
+/// `(seed >> 16) | 1`, derived once per dimension instead of once per point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(crate) struct ScrambleKey {
+    seed: u32,
+    multiplier: u32,
+}
+
+impl ScrambleKey {
+    /// The key of `seed`.
+    #[inline(always)]
+    pub(crate) const fn new(seed: u32) -> Self {
+        Self {
+            seed,
+            multiplier: (seed >> 16) | 1,
+        }
+    }
+}
+
 /// The Laine–Karras-style permutation of 32 bits in which output bit `k` depends only on
 /// input bits `0..=k` (carries only move upwards), with the improved constants of
 /// N. Vegdahl, "Building a better LK hash" (2021), as used by Burley's hash-based Owen
 /// scrambling. Applied to bit-reversed values, it is a nested uniform (Owen) scramble.
 #[inline(always)]
-pub(crate) const fn laine_karras(mut x: u32, seed: u32) -> u32 {
+pub(crate) const fn laine_karras(x: u32, seed: u32) -> u32 {
+    laine_karras_keyed(x, ScrambleKey::new(seed))
+}
+
+/// [`laine_karras`] with the key's multiplier already derived.
+#[inline(always)]
+pub(crate) const fn laine_karras_keyed(mut x: u32, key: ScrambleKey) -> u32 {
     x ^= x.wrapping_mul(0x3d20_adea);
-    x = x.wrapping_add(seed);
-    x = x.wrapping_mul((seed >> 16) | 1);
+    x = x.wrapping_add(key.seed);
+    x = x.wrapping_mul(key.multiplier);
     x ^= x.wrapping_mul(0x0552_6c56);
     x ^= x.wrapping_mul(0x53a2_2864);
     x
@@ -103,6 +128,17 @@ mod tests {
                     assert!(!seen[p]);
                     seen[p] = true;
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn a_key_derives_the_multiplier_of_its_seed() {
+        for seed in [0u32, 1, 0xffff, 0x1_0000, 0x1234_5678, u32::MAX] {
+            let key = ScrambleKey::new(seed);
+            assert_eq!(key.multiplier, (seed >> 16) | 1);
+            for x in [0u32, 1, 0x8000_0000, 0xdead_beef, u32::MAX] {
+                assert_eq!(laine_karras_keyed(x, key), laine_karras(x, seed));
             }
         }
     }

@@ -3,7 +3,9 @@
 
 use mc_core::Float;
 
-use crate::hash::{hash2, hash3, laine_karras, mix64, nested_uniform_scramble, seed32};
+use crate::hash::{
+    ScrambleKey, hash2, hash3, laine_karras_keyed, mix64, nested_uniform_scramble, seed32,
+};
 use crate::joe_kuo::{JOE_KUO_6_21201, SOBOL_ROW_WIDTH, SOBOL_TABLE_DIMENSIONS};
 use crate::{PointSet, QmcError, SequenceCursor};
 
@@ -95,17 +97,18 @@ const fn build_steps(reversed: bool) -> [[u32; 32]; STEPPED_DIMENSIONS] {
 
 /// Byte tables for dimensions 0–3 of the padded sampler, indexed by the bytes of the
 /// *bit-reversed* shuffled index `r = R(π(i))` (the Laine–Karras output before its final
-/// reversal), so no reversal of the shuffled index is needed: entry `[byte][value][dimension]`
-/// is the XOR of the direction vectors that the 8 bits `value` at byte `byte` of `r` select.
-/// `REVERSED_BYTE_TABLES_4D` holds those values bit-reversed, the form the value's own Owen
-/// scramble starts from; `PLAIN_BYTE_TABLES_4D` holds them as they are (the f64 path hashes
-/// them). 16 KiB each.
-static REVERSED_BYTE_TABLES_4D: [[[u32; 4]; 256]; 4] = build_byte_tables(true);
-static PLAIN_BYTE_TABLES_4D: [[[u32; 4]; 256]; 4] = build_byte_tables(false);
+/// reversal), so no reversal of the shuffled index is needed: entry `[byte][value]` holds the
+/// XOR of the direction vectors that the 8 bits `value` at byte `byte` of `r` select, for
+/// dimensions 0 and 1 in word 0 and 2 and 3 in word 1 (low half, high half), so that one XOR
+/// serves two dimensions. `REVERSED_BYTE_TABLES_4D` holds those values bit-reversed, the form
+/// the value's own Owen scramble starts from; `PLAIN_BYTE_TABLES_4D` holds them as they are
+/// (the f64 path hashes them). 16 KiB each.
+static REVERSED_BYTE_TABLES_4D: [[[u64; 2]; 256]; 4] = build_byte_tables(true);
+static PLAIN_BYTE_TABLES_4D: [[[u64; 2]; 256]; 4] = build_byte_tables(false);
 
-const fn build_byte_tables(reversed: bool) -> [[[u32; 4]; 256]; 4] {
+const fn build_byte_tables(reversed: bool) -> [[[u64; 2]; 256]; 4] {
     let directions = build_directions_4d();
-    let mut tables = [[[0u32; 4]; 256]; 4];
+    let mut tables = [[[0u64; 2]; 256]; 4];
     let mut byte = 0;
     while byte < 4 {
         let mut value = 0;
@@ -123,7 +126,8 @@ const fn build_byte_tables(reversed: bool) -> [[[u32; 4]; 256]; 4] {
                     }
                     bit += 1;
                 }
-                tables[byte][value][dimension] = if reversed { x.reverse_bits() } else { x };
+                let x = if reversed { x.reverse_bits() } else { x };
+                tables[byte][value][dimension / 2] |= (x as u64) << (32 * (dimension % 2));
                 dimension += 1;
             }
             value += 1;
@@ -188,43 +192,34 @@ fn unscrambled_in_sequence(
     }
 }
 
-/// Dimensions 0–3 of the Sobol point with the bit-reversed shuffled index `r`: the values
-/// bit-reversed, and as they are.
+/// The XOR over the four bytes of `r` of the table entries: dimensions 0–3 of the Sobol
+/// point with the bit-reversed shuffled index `r`, as two pairs (see the tables).
 #[inline(always)]
-fn sobol_4d_from_reversed_index(r: u32) -> ([u32; 4], [u32; 4]) {
+fn lookup_pairs(table: &[[[u64; 2]; 256]; 4], r: u32) -> [u64; 2] {
     let bytes = r.to_le_bytes();
-    let mut reversed = [0u32; 4];
-    let mut plain = [0u32; 4];
-    for (byte, value) in bytes.iter().enumerate() {
-        let a = &REVERSED_BYTE_TABLES_4D[byte][*value as usize];
-        let b = &PLAIN_BYTE_TABLES_4D[byte][*value as usize];
-        for lane in 0..4 {
-            reversed[lane] ^= a[lane];
-            plain[lane] ^= b[lane];
-        }
-    }
-    (reversed, plain)
+    let a = &table[0][bytes[0] as usize];
+    let b = &table[1][bytes[1] as usize];
+    let c = &table[2][bytes[2] as usize];
+    let d = &table[3][bytes[3] as usize];
+    [a[0] ^ b[0] ^ c[0] ^ d[0], a[1] ^ b[1] ^ c[1] ^ d[1]]
 }
 
-/// Dimension `lane` (0–3) of the Sobol point with the bit-reversed shuffled index `r`,
-/// bit-reversed.
+/// Dimension `lane` (0–3) of a pair lookup.
 #[inline(always)]
-fn sobol_lane_reversed(r: u32, lane: usize) -> u32 {
+fn lookup_lane(table: &[[[u64; 2]; 256]; 4], r: u32, lane: usize) -> u32 {
     let bytes = r.to_le_bytes();
-    REVERSED_BYTE_TABLES_4D[0][bytes[0] as usize][lane]
-        ^ REVERSED_BYTE_TABLES_4D[1][bytes[1] as usize][lane]
-        ^ REVERSED_BYTE_TABLES_4D[2][bytes[2] as usize][lane]
-        ^ REVERSED_BYTE_TABLES_4D[3][bytes[3] as usize][lane]
+    let word = lane >> 1;
+    let pair = table[0][bytes[0] as usize][word]
+        ^ table[1][bytes[1] as usize][word]
+        ^ table[2][bytes[2] as usize][word]
+        ^ table[3][bytes[3] as usize][word];
+    (pair >> (32 * (lane & 1))) as u32
 }
 
-/// Dimension `lane` (0–3) of the Sobol point with the bit-reversed shuffled index `r`.
+/// Bit-reverses two 32-bit values with one 64-bit reversal: returns `(R(a) << 32) | R(b)`.
 #[inline(always)]
-fn sobol_lane_plain(r: u32, lane: usize) -> u32 {
-    let bytes = r.to_le_bytes();
-    PLAIN_BYTE_TABLES_4D[0][bytes[0] as usize][lane]
-        ^ PLAIN_BYTE_TABLES_4D[1][bytes[1] as usize][lane]
-        ^ PLAIN_BYTE_TABLES_4D[2][bytes[2] as usize][lane]
-        ^ PLAIN_BYTE_TABLES_4D[3][bytes[3] as usize][lane]
+fn reverse_pair(a: u32, b: u32) -> u64 {
+    ((a as u64) | ((b as u64) << 32)).reverse_bits()
 }
 
 /// The 21 bits below the 32 scrambled ones of an Owen-scrambled coordinate, for f64.
@@ -300,6 +295,8 @@ pub struct Sobol {
     /// The randomization word of dimensions `0..16`: the 64-bit shift for
     /// [`SobolScramble::DigitalShift`], the Owen seed for [`SobolScramble::Owen`], 0 for none.
     words: [u64; STEPPED_DIMENSIONS],
+    /// The Laine–Karras keys of those Owen seeds.
+    keys: [ScrambleKey; STEPPED_DIMENSIONS],
 }
 
 /// The 64-bit digital shift of `dimension`.
@@ -330,15 +327,18 @@ impl Sobol {
     #[inline]
     pub const fn new(scramble: SobolScramble, seed: u64) -> Self {
         let mut words = [0u64; STEPPED_DIMENSIONS];
+        let mut keys = [ScrambleKey::new(0); STEPPED_DIMENSIONS];
         let mut d = 0;
         while d < STEPPED_DIMENSIONS {
             words[d] = randomization_word(scramble, seed, d as u32);
+            keys[d] = ScrambleKey::new(seed32(words[d]));
             d += 1;
         }
         Self {
             scramble,
             seed,
             words,
+            keys,
         }
     }
 
@@ -398,8 +398,17 @@ impl Sobol {
                 to_unit(x ^ (shift >> 32) as u32, || shift)
             }
             SobolScramble::Owen => {
-                let seed = self.word(dimension);
-                to_unit(laine_karras(reversed, seed32(seed)).reverse_bits(), || {
+                let (seed, key) = match (
+                    self.words.get(dimension as usize),
+                    self.keys.get(dimension as usize),
+                ) {
+                    (Some(seed), Some(key)) => (*seed, *key),
+                    _ => {
+                        let seed = owen_word(self.seed, dimension);
+                        (seed, ScrambleKey::new(seed32(seed)))
+                    }
+                };
+                to_unit(laine_karras_keyed(reversed, key).reverse_bits(), || {
                     owen_low_bits(x, seed)
                 })
             }
@@ -510,10 +519,12 @@ const CACHED_SETS: usize = 4;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct OwenSobol {
     seed: u64,
-    /// The index-shuffle seeds of sets `0..CACHED_SETS`.
-    set_seeds: [u32; CACHED_SETS],
+    /// The index-shuffle keys of sets `0..CACHED_SETS`.
+    set_keys: [ScrambleKey; CACHED_SETS],
     /// The value-scramble seeds of dimensions `0..4·CACHED_SETS`.
     dimension_seeds: [u64; 4 * CACHED_SETS],
+    /// Their Laine–Karras keys.
+    dimension_keys: [ScrambleKey; 4 * CACHED_SETS],
 }
 
 /// The index-shuffle seed of `set`.
@@ -533,22 +544,25 @@ impl OwenSobol {
     /// randomizations.
     #[inline]
     pub const fn new(seed: u64) -> Self {
-        let mut set_seeds = [0u32; CACHED_SETS];
+        let mut set_keys = [ScrambleKey::new(0); CACHED_SETS];
         let mut set = 0;
         while set < CACHED_SETS {
-            set_seeds[set] = set_seed(seed, set as u32);
+            set_keys[set] = ScrambleKey::new(set_seed(seed, set as u32));
             set += 1;
         }
         let mut dimension_seeds = [0u64; 4 * CACHED_SETS];
+        let mut dimension_keys = [ScrambleKey::new(0); 4 * CACHED_SETS];
         let mut dimension = 0;
         while dimension < 4 * CACHED_SETS {
             dimension_seeds[dimension] = self::dimension_seed(seed, dimension as u32);
+            dimension_keys[dimension] = ScrambleKey::new(seed32(dimension_seeds[dimension]));
             dimension += 1;
         }
         Self {
             seed,
-            set_seeds,
+            set_keys,
             dimension_seeds,
+            dimension_keys,
         }
     }
 
@@ -561,18 +575,25 @@ impl OwenSobol {
     /// The bit-reversed shuffled index `R(π_set(index)) = LK(R(index), h(seed, set))`.
     #[inline(always)]
     fn reversed_shuffled_index(&self, index: u32, set: u32) -> u32 {
-        let seed = match self.set_seeds.get(set as usize) {
-            Some(seed) => *seed,
-            None => set_seed(self.seed, set),
+        let key = match self.set_keys.get(set as usize) {
+            Some(key) => *key,
+            None => ScrambleKey::new(set_seed(self.seed, set)),
         };
-        laine_karras(index.reverse_bits(), seed)
+        laine_karras_keyed(index.reverse_bits(), key)
     }
 
+    /// The value-scramble seed of `dimension` and its key.
     #[inline(always)]
-    fn dimension_seed(&self, dimension: u32) -> u64 {
-        match self.dimension_seeds.get(dimension as usize) {
-            Some(seed) => *seed,
-            None => dimension_seed(self.seed, dimension),
+    fn dimension_seed_and_key(&self, dimension: u32) -> (u64, ScrambleKey) {
+        match (
+            self.dimension_seeds.get(dimension as usize),
+            self.dimension_keys.get(dimension as usize),
+        ) {
+            (Some(seed), Some(key)) => (*seed, *key),
+            _ => {
+                let seed = dimension_seed(self.seed, dimension);
+                (seed, ScrambleKey::new(seed32(seed)))
+            }
         }
     }
 
@@ -580,8 +601,9 @@ impl OwenSobol {
     #[inline]
     pub fn sample_u32(&self, index: u32, dimension: u32) -> u32 {
         let r = self.reversed_shuffled_index(index, dimension >> 2);
-        let reversed = sobol_lane_reversed(r, (dimension & 3) as usize);
-        laine_karras(reversed, seed32(self.dimension_seed(dimension))).reverse_bits()
+        let reversed = lookup_lane(&REVERSED_BYTE_TABLES_4D, r, (dimension & 3) as usize);
+        let (_, key) = self.dimension_seed_and_key(dimension);
+        laine_karras_keyed(reversed, key).reverse_bits()
     }
 
     /// Point `index` in `dimension` as `F` (infallible: every `u32` index and dimension).
@@ -589,10 +611,10 @@ impl OwenSobol {
     pub fn sample_f<F: Float>(&self, index: u32, dimension: u32) -> F {
         let r = self.reversed_shuffled_index(index, dimension >> 2);
         let lane = (dimension & 3) as usize;
-        let seed = self.dimension_seed(dimension);
-        let reversed = sobol_lane_reversed(r, lane);
-        to_unit(laine_karras(reversed, seed32(seed)).reverse_bits(), || {
-            owen_low_bits(sobol_lane_plain(r, lane), seed)
+        let (seed, key) = self.dimension_seed_and_key(dimension);
+        let reversed = lookup_lane(&REVERSED_BYTE_TABLES_4D, r, lane);
+        to_unit(laine_karras_keyed(reversed, key).reverse_bits(), || {
+            owen_low_bits(lookup_lane(&PLAIN_BYTE_TABLES_4D, r, lane), seed)
         })
     }
 
@@ -600,24 +622,60 @@ impl OwenSobol {
     /// [`OwenSobol::sample_f`] calls.
     #[inline]
     pub fn sample_4d<F: Float>(&self, index: u32, set: u32) -> [F; 4] {
-        let (reversed, plain) =
-            sobol_4d_from_reversed_index(self.reversed_shuffled_index(index, set));
+        let r = self.reversed_shuffled_index(index, set);
+        let reversed = lookup_pairs(&REVERSED_BYTE_TABLES_4D, r);
         let base = set.wrapping_mul(4);
-        let seeds = match self.dimension_seeds.get(base as usize..base as usize + 4) {
-            Some(&[a, b, c, d]) => [a, b, c, d],
-            _ => [
-                dimension_seed(self.seed, base),
-                dimension_seed(self.seed, base.wrapping_add(1)),
-                dimension_seed(self.seed, base.wrapping_add(2)),
-                dimension_seed(self.seed, base.wrapping_add(3)),
-            ],
+        let (seeds, keys) = match (
+            self.dimension_seeds.get(base as usize..base as usize + 4),
+            self.dimension_keys.get(base as usize..base as usize + 4),
+        ) {
+            (Some(&[s0, s1, s2, s3]), Some(&[k0, k1, k2, k3])) => {
+                ([s0, s1, s2, s3], [k0, k1, k2, k3])
+            }
+            _ => {
+                let seeds = [
+                    dimension_seed(self.seed, base),
+                    dimension_seed(self.seed, base.wrapping_add(1)),
+                    dimension_seed(self.seed, base.wrapping_add(2)),
+                    dimension_seed(self.seed, base.wrapping_add(3)),
+                ];
+                let keys = [
+                    ScrambleKey::new(seed32(seeds[0])),
+                    ScrambleKey::new(seed32(seeds[1])),
+                    ScrambleKey::new(seed32(seeds[2])),
+                    ScrambleKey::new(seed32(seeds[3])),
+                ];
+                (seeds, keys)
+            }
         };
+        let scrambled = [
+            laine_karras_keyed(reversed[0] as u32, keys[0]),
+            laine_karras_keyed((reversed[0] >> 32) as u32, keys[1]),
+            laine_karras_keyed(reversed[1] as u32, keys[2]),
+            laine_karras_keyed((reversed[1] >> 32) as u32, keys[3]),
+        ];
+        // R(a) in the high half, R(b) in the low half.
+        let first = reverse_pair(scrambled[0], scrambled[1]);
+        let second = reverse_pair(scrambled[2], scrambled[3]);
+        let high = [
+            (first >> 32) as u32,
+            first as u32,
+            (second >> 32) as u32,
+            second as u32,
+        ];
+        if F::MANTISSA_DIGITS <= 32 {
+            return high.map(F::from_canonical_u32);
+        }
+        let plain = lookup_pairs(&PLAIN_BYTE_TABLES_4D, r);
+        let unscrambled = [
+            plain[0] as u32,
+            (plain[0] >> 32) as u32,
+            plain[1] as u32,
+            (plain[1] >> 32) as u32,
+        ];
         let mut out = [F::ZERO; 4];
         for lane in 0..4 {
-            out[lane] = to_unit(
-                laine_karras(reversed[lane], seed32(seeds[lane])).reverse_bits(),
-                || owen_low_bits(plain[lane], seeds[lane]),
-            );
+            out[lane] = to_unit(high[lane], || owen_low_bits(unscrambled[lane], seeds[lane]));
         }
         out
     }
@@ -650,17 +708,37 @@ mod tests {
     fn byte_tables_agree_with_the_bit_loop() {
         // The tables take the bit-reversed index.
         for index in [0u32, 1, 2, 3, 255, 256, 0x1234_5678, u32::MAX, 0x8000_0000] {
-            let (reversed, plain) = sobol_4d_from_reversed_index(index.reverse_bits());
+            let r = index.reverse_bits();
+            let plain = lookup_pairs(&PLAIN_BYTE_TABLES_4D, r);
+            let reversed = lookup_pairs(&REVERSED_BYTE_TABLES_4D, r);
             for d in 0..4 {
                 let expected = sobol_u32_unchecked(index, d);
-                assert_eq!(plain[d], expected);
-                assert_eq!(reversed[d], expected.reverse_bits());
-                assert_eq!(sobol_lane_plain(index.reverse_bits(), d), expected);
+                assert_eq!((plain[d / 2] >> (32 * (d % 2))) as u32, expected);
                 assert_eq!(
-                    sobol_lane_reversed(index.reverse_bits(), d),
+                    (reversed[d / 2] >> (32 * (d % 2))) as u32,
+                    expected.reverse_bits()
+                );
+                assert_eq!(lookup_lane(&PLAIN_BYTE_TABLES_4D, r, d), expected);
+                assert_eq!(
+                    lookup_lane(&REVERSED_BYTE_TABLES_4D, r, d),
                     expected.reverse_bits()
                 );
             }
+        }
+    }
+
+    #[test]
+    fn reverse_pair_reverses_both_halves() {
+        for (a, b) in [
+            (0u32, 0u32),
+            (1, 0),
+            (0, 1),
+            (0x1234_5678, 0x9abc_def0),
+            (u32::MAX, 7),
+        ] {
+            let pair = reverse_pair(a, b);
+            assert_eq!((pair >> 32) as u32, a.reverse_bits());
+            assert_eq!(pair as u32, b.reverse_bits());
         }
     }
 
