@@ -7,13 +7,19 @@
 //! `<criterion dir>/<group>/<id>/new/estimates.json` for every pair of [`ROWS`] and writes
 //! `target/bench/ratios.md`.
 //!
+//! The criterion directory is `target/bench/criterion` (given to criterion as `CRITERION_HOME`;
+//! `--criterion-dir` changes it), not criterion's usual `target/criterion`, so that a
+//! `cargo bench` run by someone else in the same target directory cannot replace an estimate
+//! between our run and our reading. `--no-run --criterion-dir target/criterion` makes a table
+//! from the usual place.
+//!
 //! The figure taken from each file is criterion's `median` point estimate: the median, over
 //! criterion's samples, of the time of one iteration. Both sides of a pair do the same work per
 //! iteration, so the ratio of medians is the ratio of times per sample. The median rather than
 //! the mean, because the machine is shared and the mean follows the slow outliers.
 //!
-//! A pair whose estimate is absent, unreadable, or (when this command ran the bench) older than
-//! the run is reported as missing, never as a number, and the command then exits with 1 after
+//! A pair whose estimate is absent, unreadable, from a bench that failed, or (when this command
+//! ran the bench) older than the run is reported as missing, never as a number, and the command then exits with 1 after
 //! writing the table.
 //!
 //! Options: `--quick` (criterion `--warm-up-time 1 --measurement-time 2`), `--only B1,B2`
@@ -858,16 +864,10 @@ fn workspace_root() -> PathBuf {
         .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
 }
 
-/// Criterion's own choice: `$CRITERION_HOME`, else `$CARGO_TARGET_DIR/criterion`, else the
-/// workspace's `target/criterion`.
-fn default_criterion_dir() -> PathBuf {
-    if let Some(home) = std::env::var_os("CRITERION_HOME") {
-        PathBuf::from(home)
-    } else if let Some(target) = std::env::var_os("CARGO_TARGET_DIR") {
-        PathBuf::from(target).join("criterion")
-    } else {
-        workspace_root().join("target").join("criterion")
-    }
+/// The cargo target directory: `$CARGO_TARGET_DIR`, else the workspace's `target`.
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map_or_else(|| workspace_root().join("target"), PathBuf::from)
 }
 
 fn parse(args: &[String]) -> Result<Options, String> {
@@ -875,8 +875,8 @@ fn parse(args: &[String]) -> Result<Options, String> {
         quick: false,
         only: Vec::new(),
         run: true,
-        criterion_dir: default_criterion_dir(),
-        out: workspace_root().join("target").join("bench"),
+        criterion_dir: target_dir().join("bench").join("criterion"),
+        out: target_dir().join("bench"),
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -938,10 +938,12 @@ pub fn run(args: &[String]) -> i32 {
         criterion_args.join(" ")
     );
 
-    // Run the benches; remember when each started so that older files count as stale.
+    // Run the benches; remember when each started so that older files count as stale, and
+    // which failed so that none of their files count.
     let mut ran_at: BTreeMap<Bench, SystemTime> = BTreeMap::new();
     let mut timings = Vec::new();
     let mut failures = Vec::new();
+    let mut failed: BTreeMap<Bench, String> = BTreeMap::new();
     if options.run {
         let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
         for &bench in &benches {
@@ -961,17 +963,20 @@ pub fn run(args: &[String]) -> i32 {
                 .args(criterion_args)
                 .env_remove("RUSTFLAGS")
                 .env_remove("CARGO_ENCODED_RUSTFLAGS")
+                .env("CRITERION_HOME", &options.criterion_dir)
                 .status();
             timings.push(format!(
                 "{} {:.0} s",
                 bench.name(),
                 bench_clock.elapsed().as_secs_f64()
             ));
-            match status {
-                Ok(s) if s.success() => {}
-                Ok(s) => failures.push(format!("`{}` exited with {s}", bench.name())),
-                Err(e) => failures.push(format!("`{}` did not start: {e}", bench.name())),
-            }
+            let failure = match status {
+                Ok(s) if s.success() => continue,
+                Ok(s) => format!("`{}` exited with {s}", bench.name()),
+                Err(e) => format!("`{}` did not start: {e}", bench.name()),
+            };
+            failed.insert(bench, failure.clone());
+            failures.push(failure);
         }
     }
 
@@ -986,6 +991,11 @@ pub fn run(args: &[String]) -> i32 {
             for id in [pair.ours, pair.peer] {
                 let key = (pair.group.to_string(), id.to_string());
                 estimates.entry(key).or_insert_with(|| {
+                    if let Some(failure) = failed.get(&row.bench) {
+                        return Estimate::Missing(format!(
+                            "{failure}: no file is taken from a failed bench"
+                        ));
+                    }
                     let path = estimate_path(&options.criterion_dir, pair.group, id);
                     read_estimate(&path, ran_at.get(&row.bench).copied())
                 });
