@@ -34,6 +34,48 @@ pub(crate) fn validate<F: Float>(values: &[F]) -> Result<(Vec<f64>, f64), Invers
     Ok((widened, sum))
 }
 
+/// The sum of a table in f64, checking every entry as [`validate`] does (finite,
+/// non-negative; the same errors, in the same order) without widening a copy of it.
+///
+/// The sum is accumulated in eight interleaved partial sums, `Σ_{i ≡ k mod 8} vᵢ` for
+/// `k = 0..8`, added together at the end: a fixed order (the same bits on every platform),
+/// which lets the loop run at the adder's throughput rather than its latency.
+pub(crate) fn validated_sum<F: Float>(values: &[F]) -> Result<f64, InversionError> {
+    if values.is_empty() {
+        return Err(InversionError::EmptyTable);
+    }
+    let mut partial = [0.0f64; 8];
+    // `x >= 0 && x <= MAX` is false for NaN, ±∞ and negatives; -0.0 passes (and adds as 0).
+    let mut valid = true;
+    let chunks = values.chunks_exact(8);
+    let rest = chunks.remainder();
+    for chunk in chunks {
+        for (sum, value) in partial.iter_mut().zip(chunk) {
+            let value = value.into_f64();
+            valid &= (0.0..=f64::MAX).contains(&value);
+            *sum += value;
+        }
+    }
+    for (sum, value) in partial.iter_mut().zip(rest) {
+        let value = value.into_f64();
+        valid &= (0.0..=f64::MAX).contains(&value);
+        *sum += value;
+    }
+    if !valid {
+        // The first offending entry, as `validate` reports it.
+        return validate(values).map(|(_, sum)| sum);
+    }
+    let sum = ((partial[0] + partial[1]) + (partial[2] + partial[3]))
+        + ((partial[4] + partial[5]) + (partial[6] + partial[7]));
+    if sum.is_infinite() {
+        return Err(InversionError::SumOverflow);
+    }
+    if sum == 0.0 {
+        return Err(InversionError::AllZero);
+    }
+    Ok(sum)
+}
+
 /// A normalized CDF over `n` bins, accumulated in f64: `cdf[0] = 0`, `cdf[n] = 1`,
 /// non-decreasing. Bin `i` holds `[cdf[i], cdf[i+1])`; a bin of zero mass holds nothing, so
 /// [`Cdf::find`] never returns it.

@@ -280,3 +280,45 @@ fn boundary_at_zero_f32() {
 fn boundary_at_zero_f64() {
     boundary_at_zero::<f64>();
 }
+
+/// The index-only path (`sample`, `sample_slice`) agrees with `sample_discrete` bit for bit,
+/// never returns a zero weight, and the slice form rejects mismatched lengths.
+fn alias_index_paths<F: Float>() {
+    let mut shapes: Vec<Vec<f64>> = vec![
+        WEIGHTS.to_vec(),
+        vec![5.0],
+        vec![1e-300, 1.0, 0.0],
+        vec![1.0; 7],
+    ];
+    let mut spike = vec![1e-6; 3000];
+    spike[17] = 1e6;
+    spike[2999] = 0.0;
+    shapes.push(spike);
+    for w in shapes {
+        let w: Vec<f64> = w.iter().map(|&x| F::from_f64(x).into_f64()).collect();
+        let table = AliasTable::<F>::new(&weights::<F>(&w)).unwrap();
+        let mut us = uniform_grid::<F>();
+        us.extend([F::ZERO, F::ONE_MINUS_EPSILON, F::ONE, F::nan(), -F::ONE]);
+        let mut out = vec![usize::MAX; us.len()];
+        table.sample_slice(&us, &mut out).unwrap();
+        for (&u, &index) in us.iter().zip(&out) {
+            assert_eq!(index, table.sample(u), "u = {u:e}");
+            assert!(w[index] > 0.0, "zero-weight index {index} at u = {u:e}");
+            if u >= F::ZERO && u < F::ONE {
+                assert_eq!(index, table.sample_discrete(u).index, "u = {u:e}");
+            }
+        }
+        let error = table.sample_slice(&us, &mut out[1..]).unwrap_err();
+        assert_eq!((error.inputs, error.outputs), (us.len(), us.len() - 1));
+    }
+}
+
+#[test]
+fn alias_index_paths_f32() {
+    alias_index_paths::<f32>();
+}
+
+#[test]
+fn alias_index_paths_f64() {
+    alias_index_paths::<f64>();
+}
