@@ -66,8 +66,34 @@ impl StoppingRule {
             .max(self.relative_tolerance * mean.abs())
     }
 
-    fn is_met(&self, estimate: &Estimate) -> Result<(f64, bool), EstimateError> {
-        let half_width = estimate.half_width(self.confidence_level)?;
+    /// The half-width (exactly [`Estimate::half_width`]) and whether it meets the target.
+    /// The critical value is taken from `critical` when it was computed for the same degrees
+    /// of freedom (a replicated run keeps R − 1 throughout, and the t quantile costs far more
+    /// than a batch of points); otherwise it is computed and kept there.
+    fn is_met(
+        &self,
+        estimate: &Estimate,
+        critical: &mut Option<(u64, f64)>,
+    ) -> Result<(f64, bool), EstimateError> {
+        let critical_value = match *critical {
+            Some((degrees_of_freedom, value))
+                if degrees_of_freedom == estimate.degrees_of_freedom =>
+            {
+                value
+            }
+            _ => {
+                let value = estimate.critical_value(self.confidence_level)?;
+                *critical = Some((estimate.degrees_of_freedom, value));
+                value
+            }
+        };
+        let standard_error = estimate.standard_error();
+        // As in Estimate::half_width: a known-exact estimate has a zero-width interval.
+        let half_width = if standard_error == 0.0 {
+            0.0
+        } else {
+            critical_value * standard_error
+        };
         // Written so that a NaN half-width or mean never counts as converged.
         let met = estimate.samples >= 2 && half_width <= self.target(estimate.value);
         Ok((half_width, met))
@@ -109,12 +135,13 @@ where
     rule.validate()?;
     let mut accumulator = Accumulator::new();
     let mut spent = 0u64;
+    let mut critical = None;
     loop {
         let batch = rule.batch_size.min(rule.max_samples - spent);
         estimator.accumulate(source, spent, batch, &mut accumulator);
         spent += batch;
         let estimate = accumulator.estimate();
-        let (half_width, met) = rule.is_met(&estimate)?;
+        let (half_width, met) = rule.is_met(&estimate, &mut critical)?;
         if met || spent >= rule.max_samples {
             return Ok(AdaptiveEstimate {
                 estimate,
@@ -152,6 +179,7 @@ where
     let mut accumulators: Vec<Accumulator> = (0..replicates).map(|_| Accumulator::new()).collect();
     let mut per_replicate = 0u64;
     let mut batch = rule.batch_size;
+    let mut critical = None;
     loop {
         for (source, accumulator) in sources.iter_mut().zip(accumulators.iter_mut()) {
             estimator.accumulate(source, per_replicate, batch, accumulator);
@@ -165,7 +193,7 @@ where
         }
         let mut estimate = means.estimate();
         estimate.non_finite = non_finite;
-        let (half_width, met) = rule.is_met(&estimate)?;
+        let (half_width, met) = rule.is_met(&estimate, &mut critical)?;
         let spent = per_replicate.saturating_mul(replicates);
         let next_spent = spent.saturating_add(per_replicate.saturating_mul(replicates));
         if met || next_spent > rule.max_samples {

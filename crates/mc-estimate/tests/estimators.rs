@@ -491,6 +491,18 @@ fn adaptive_replicated_doubles_and_converges() {
     assert!(result.converged);
     assert_eq!(result.estimate.degrees_of_freedom, 15);
     assert!(within_5_sigma(&result.estimate, 1.0 / 3.0));
+    // The critical value is computed once per run; the reported half-width is still exactly
+    // the estimate's own.
+    assert_eq!(
+        result.half_width,
+        result.estimate.half_width(rule.confidence_level).unwrap()
+    );
+    let plain = run_until(&mut estimator, &mut Pcg32::new(2, 2), &rule).unwrap();
+    assert!(plain.converged);
+    assert_eq!(
+        plain.half_width,
+        plain.estimate.half_width(rule.confidence_level).unwrap()
+    );
 }
 
 #[cfg(feature = "serde")]
