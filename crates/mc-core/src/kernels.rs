@@ -415,7 +415,10 @@ fn sin_cos_turns_in_f64<const N: usize, const M: usize>(
     let z = f * f;
     let s = f * polynomial(z, sine);
     let c = polynomial(z, cosine);
-    let (a, b) = if quadrant & 1 != 0 { (c, s) } else { (s, c) };
+    // The quadrant is as random as t: a select, never a branch the CPU would mispredict.
+    let odd = quadrant & 1 != 0;
+    let a = core::hint::select_unpredictable(odd, c, s);
+    let b = core::hint::select_unpredictable(odd, s, c);
     let sin = f64::from_bits(a.to_bits() ^ ((quadrant & 2) << 62));
     let cos = f64::from_bits(b.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
     if t.abs() <= 1_099_511_627_776.0 {
