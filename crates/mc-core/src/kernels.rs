@@ -41,6 +41,26 @@
 
 use crate::Float;
 
+/// `if condition { a } else { b }` for finite `a` and `b`, computed as `t·a + (1 − t)·b` with
+/// `t ∈ {0, 1}`, which is exact, and never a branch.
+///
+/// For choices as random as the sample (a quadrant, a case of a warp): baseline x86-64 has no
+/// conditional move for floats, so the compiler turns a plain select of two computed values
+/// into a branch, which such data mispredicts half the time (about 20 cycles each). An
+/// infinite or NaN operand makes the result NaN even when it is not chosen.
+///
+/// ```
+/// use mc_core::kernels::select_finite;
+/// assert_eq!(select_finite(true, 2.5f32, -1.0), 2.5);
+/// assert_eq!(select_finite(false, 2.5f64, -1.0), -1.0);
+/// ```
+#[inline(always)]
+pub fn select_finite<F: Float>(condition: bool, a: F, b: F) -> F {
+    // A select of two constants compiles to a mask, not a branch.
+    let t = if condition { F::ONE } else { F::ZERO };
+    t * a + (F::ONE - t) * b
+}
+
 /// √x, correctly rounded (IEEE 754), NaN below −0.
 ///
 /// With the `std` feature this is the compiler's square-root intrinsic, which a loop can
@@ -415,10 +435,11 @@ fn sin_cos_turns_in_f64<const N: usize, const M: usize>(
     let z = f * f;
     let s = f * polynomial(z, sine);
     let c = polynomial(z, cosine);
-    // The quadrant is as random as t: a select, never a branch the CPU would mispredict.
+    // The quadrant is as random as t: an arithmetic select, never a branch the CPU would
+    // mispredict (s and c are finite here; a NaN t is replaced below).
     let odd = quadrant & 1 != 0;
-    let a = core::hint::select_unpredictable(odd, c, s);
-    let b = core::hint::select_unpredictable(odd, s, c);
+    let a = select_finite(odd, c, s);
+    let b = select_finite(odd, s, c);
     let sin = f64::from_bits(a.to_bits() ^ ((quadrant & 2) << 62));
     let cos = f64::from_bits(b.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
     if t.abs() <= 1_099_511_627_776.0 {

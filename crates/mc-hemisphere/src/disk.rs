@@ -33,18 +33,19 @@ pub(crate) fn concentric_sample<F: Float>(u: [F; 2]) -> ConcentricPoint<F> {
     // tie when they should not, e.g. u = (tiny, 0)).
     let (m0, m1) = (distance_to_edge(u[0]), distance_to_edge(u[1]));
     let a_dominates = m0 <= m1;
-    // Which case holds is as random as u: selects, never branches the CPU would mispredict.
-    let pick = |a_case: F, b_case: F| core::hint::select_unpredictable(a_dominates, a_case, b_case);
+    // Which case holds is as random as u: arithmetic selects of finite values
+    // (kernels::select_finite), never branches the CPU would mispredict.
+    let pick = |a_case: F, b_case: F| kernels::select_finite(a_dominates, a_case, b_case);
     let (radius, numerator, one_minus_r) = (pick(a, b), pick(b, a), F::TWO * pick(m0, m1));
     // The radius is 0 only at the centre u = (½, ½), where the ratio is taken as 0.
     let ratio = numerator / radius;
-    let ratio = core::hint::select_unpredictable(radius == F::ZERO, F::ZERO, ratio);
+    let ratio = if radius == F::ZERO { F::ZERO } else { ratio };
     let (sin_t, cos_t) = kernels::sin_cos_turns(ratio * F::from_f64(0.125));
     let (sin_phi, cos_phi) = (pick(sin_t, cos_t), pick(cos_t, sin_t));
     // |radius| recomputed from the exact 1 − r, so that x, y and 1 − r agree; the sign as a
     // select (libm's copysign is an out-of-line call). radius is never −0.
     let r = F::ONE - one_minus_r;
-    let signed_r = core::hint::select_unpredictable(radius < F::ZERO, -r, r);
+    let signed_r = kernels::select_finite(radius < F::ZERO, -r, r);
     ConcentricPoint {
         x: signed_r * cos_phi,
         y: signed_r * sin_phi,
