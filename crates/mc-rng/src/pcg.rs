@@ -380,10 +380,10 @@ impl Pcg32 {
     /// Fills `out` with uniforms in `[0, 1)^d`, `d = out.len()`, in order: the same values as
     /// `d` calls of [`Pcg32::uniform`].
     ///
-    /// The stream is walked as 4 interleaved sub-sequences: their states `s, s₁, s₂, s₃` (or
-    /// `s, s₂, s₄, s₆` for f64, two outputs per value) are computed once from `s`, then each
-    /// jumps 4 values ahead per round with the same constant map, so the 4 dependency chains
-    /// are independent and each costs one multiply-add per value.
+    /// The stream is walked as interleaved sub-sequences: for f32 the 4 states `s, s₁, s₂, s₃`,
+    /// for f64 the 8 states `s, …, s₇` (the two outputs of 4 values), are computed once from
+    /// `s`, then each jumps one round (4 values) ahead with the same constant map per round, so
+    /// the dependency chains are independent and each costs one multiply-add per output.
     ///
     /// ```
     /// let mut rng = mc_rng::Pcg32::new(3, 4);
@@ -424,20 +424,25 @@ impl Pcg32 {
             let (rounds, rest) = out.as_chunks_mut::<BLOCK>();
             if !rounds.is_empty() {
                 let increment = self.increment;
-                let mut states = self.next_states::<2>();
+                let lows: [Jump; BLOCK] = const { Jump::table::<BLOCK>(2, 0) };
+                let highs: [Jump; BLOCK] = const { Jump::table::<BLOCK>(2, 1) };
+                let mut states = lows.map(|jump| jump.apply(self.state, increment));
+                let mut seconds = highs.map(|jump| jump.apply(self.state, increment));
                 let round_jump = const { Jump::of(2 * BLOCK) };
                 let round_increment = round_jump.increment_factor.wrapping_mul(increment);
                 for round in rounds {
-                    for (x, state) in round.iter_mut().zip(&mut states) {
-                        let first = *state;
-                        let second = first.wrapping_mul(MULTIPLIER).wrapping_add(increment);
-                        *state = round_jump
+                    for k in 0..BLOCK {
+                        let low = u64::from(output(states[k]));
+                        let high = u64::from(output(seconds[k]));
+                        round[k] = F::from_canonical_u64((high << 32) | low);
+                        states[k] = round_jump
                             .multiplier
-                            .wrapping_mul(first)
+                            .wrapping_mul(states[k])
                             .wrapping_add(round_increment);
-                        let low = u64::from(output(first));
-                        let high = u64::from(output(second));
-                        *x = F::from_canonical_u64((high << 32) | low);
+                        seconds[k] = round_jump
+                            .multiplier
+                            .wrapping_mul(seconds[k])
+                            .wrapping_add(round_increment);
                     }
                 }
                 self.state = states[0];
