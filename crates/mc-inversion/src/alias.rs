@@ -12,7 +12,7 @@ use crate::{DiscreteSample, DiscreteSampler, InversionError};
 /// The mass of one slot, in units of `2⁻³²` of a slot.
 const SLOT_MASS: u64 = 1 << 32;
 
-/// `2³²` and `2⁶⁴`, the fixed-point scales of `u`.
+/// `2³²` (a slot's mass) and `2⁶⁴` (the fixed-point scale of `u`).
 const TWO_32: f64 = 4_294_967_296.0;
 const TWO_64: f64 = 18_446_744_073_709_551_616.0;
 
@@ -43,9 +43,9 @@ fn alias_of(slot: u64) -> usize {
 ///   memory access per sample). Slot `j` keeps a share `τⱼ/2³²` of its mass `1/n` for outcome
 ///   `j` and gives the rest to `aⱼ`; a slot whose outcome keeps all of it has `τ = 0` and
 ///   `a = j`.
-/// - sample: `u` is read as a fixed-point fraction `x` (`⌊u·2³²⌋` for f32, `⌊u·2⁶⁴⌋` for f64,
-///   exact for every `u ≥ 2⁻⁸` of f32 and `u ≥ 2⁻¹¹` of f64); `x·n` gives the slot
-///   `j = ⌊x·n/2ᵏ⌋` and the position `φ ∈ [0, 1)` inside it; return `j` if `φ < τⱼ/2³²`,
+/// - sample: `u` is read as the fixed-point fraction `x = ⌊u·2⁶⁴⌋` (exact for every `u ≥ 2⁻¹¹`,
+///   in f32 and f64 alike); `x·n` gives the slot `j = ⌊x·n/2⁶⁴⌋` and the position
+///   `φ ∈ [0, 1)` inside it; return `j` if `φ < τⱼ/2³²`,
 ///   with remaining uniform `φ/(τⱼ/2³²)`, else `aⱼ`, with remaining uniform
 ///   `(φ − τⱼ/2³²)/(1 − τⱼ/2³²)`. The remaining uniform is in `[0, 1)` (clamped below 1) and
 ///   independent of the choice, so one `u` can drive a second decision (at the cost of
@@ -123,16 +123,11 @@ impl<F: Float> AliasTable<F> {
     #[inline(always)]
     fn locate(&self, u: F) -> (usize, u64) {
         let n = self.slots.len() as u64;
-        if F::MANTISSA_DIGITS <= 32 {
-            // Saturating: NaN and negatives give 0, u ≥ 1 gives the last slot.
-            let x = u64::from((u.into_f64() * TWO_32) as u32);
-            let wide = x * n;
-            ((wide >> 32) as usize, wide << 32)
-        } else {
-            let x = (u.into_f64() * TWO_64) as u64;
-            let wide = u128::from(x) * u128::from(n);
-            ((wide >> 64) as usize, wide as u64)
-        }
+        // Saturating: NaN and negatives give 0, u ≥ 1 the last slot. The same fixed point
+        // for f32 and f64 (an f32 widens exactly), so both pick the same outcomes.
+        let x = (u.into_f64() * TWO_64) as u64;
+        let wide = u128::from(x) * u128::from(n);
+        ((wide >> 64) as usize, wide as u64)
     }
 
     /// The outcome for `u`: the index-only path.
