@@ -715,9 +715,15 @@ fn verdict(row: &Row, cells: [&Cell; 2]) -> String {
 }
 
 fn target_text(row: &Row) -> String {
+    // `2.0`, not `2`; `1.05` as written.
+    let target = if row.target.fract() == 0.0 {
+        format!("{:.1}", row.target)
+    } else {
+        format!("{}", row.target)
+    };
     match row.direction {
-        Direction::LowerIsBetter => format!("≤ {}", row.target),
-        Direction::HigherIsBetter => format!("≥ {} (speed-up, higher is better)", row.target),
+        Direction::LowerIsBetter => format!("≤ {target}"),
+        Direction::HigherIsBetter => format!("≥ {target} (speed-up, higher is better)"),
     }
 }
 
@@ -1237,6 +1243,22 @@ mod tests {
         assert!(md.contains("**1 row(s) incomplete: 1 estimate(s) missing.**"));
         assert!(md.contains("- `g/peer_f64`: g/peer_f64: no such file"));
         assert_eq!(line_of(&md, "| g | peer_f64"), "| g | peer_f64 | missing |");
+    }
+
+    #[test]
+    fn whole_targets_keep_one_decimal() {
+        let texts: Vec<String> = ROWS.iter().map(target_text).collect();
+        for needle in [
+            "≤ 2.0",
+            "≤ 1.05",
+            "≤ 0.8",
+            "≥ 1.8 (speed-up, higher is better)",
+        ] {
+            assert!(
+                texts.iter().any(|t| t == needle),
+                "no `{needle}` in {texts:?}"
+            );
+        }
     }
 
     #[test]
