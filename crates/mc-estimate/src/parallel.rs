@@ -32,6 +32,9 @@ where
     accumulator
 }
 
+/// The most chunks whose partial results are held at once by [`estimate_parallel`].
+const WAVE: u64 = 1 << 12;
+
 fn check(samples: u64, chunk_size: u64) -> Result<u64, EstimateError> {
     if samples == 0 {
         return Err(EstimateError::ZeroCount { what: "samples" });
@@ -95,13 +98,31 @@ where
     S: UniformSource<F>,
 {
     let chunks = check(samples, chunk_size)?;
-    let partials: std::vec::Vec<Accumulator> = (0..chunks)
-        .into_par_iter()
-        .map(|chunk| chunk_accumulator(&make_estimator, &make_source, samples, chunk_size, chunk))
-        .collect();
     let mut total = Accumulator::new();
-    for partial in &partials {
-        total.merge(partial);
+    let mut partials = std::vec::Vec::new();
+    let mut first_chunk = 0u64;
+    // Waves of at most WAVE chunks bound the memory held for partial results (and keep the
+    // chunk numbers of a wave within usize); each wave's partials are merged in chunk order,
+    // so the result is the serial left fold of estimate_chunked whatever ran where.
+    while first_chunk < chunks {
+        let wave = (chunks - first_chunk).min(WAVE);
+        // One chunk per rayon job. By default rayon stops splitting after about log₂(threads)
+        // halvings and runs the rest of each piece sequentially, where no idle thread can
+        // steal from it: a thread slowed down near the end (another process, a late wake-up)
+        // then holds up to a quarter of the chunks while the others wait. With single-chunk
+        // pieces the others take over everything but the chunk in progress.
+        (0..wave as usize)
+            .into_par_iter()
+            .with_max_len(1)
+            .map(|offset| {
+                let chunk = first_chunk + offset as u64;
+                chunk_accumulator(&make_estimator, &make_source, samples, chunk_size, chunk)
+            })
+            .collect_into_vec(&mut partials);
+        for partial in &partials {
+            total.merge(partial);
+        }
+        first_chunk += wave;
     }
     Ok(total.estimate())
 }

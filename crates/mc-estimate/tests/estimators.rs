@@ -533,6 +533,17 @@ fn parallel_is_bit_identical_to_chunked_for_any_thread_count() {
             pool.install(|| parallel::estimate_parallel(make, source, 300_001, 1000).unwrap());
         assert_eq!(result, serial, "{threads} threads");
     }
+    // More chunks than one wave of partial results (4096), and a short last chunk.
+    let serial = parallel::estimate_chunked(make, source, 9_001, 2).unwrap();
+    for threads in [1, 2, 3] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let result = pool.install(|| parallel::estimate_parallel(make, source, 9_001, 2).unwrap());
+        assert_eq!(result, serial, "{threads} threads, many chunks");
+    }
+    assert_eq!(serial.samples, 9_001);
 }
 
 /// Randomized QMC over Owen-scrambled Sobol: the t-interval over 16 scrambles covers the truth,
