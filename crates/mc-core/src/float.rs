@@ -94,6 +94,9 @@ pub trait Float:
     /// [`crate::kernels::ln_1p`] for this type.
     #[doc(hidden)]
     fn kernel_ln_1p(self) -> Self;
+    /// [`crate::kernels::sign_bit_as_unit`] for this type.
+    #[doc(hidden)]
+    fn kernel_sign_bit_as_unit(self) -> Self;
     /// [`crate::kernels::sqrt`] for this type.
     #[doc(hidden)]
     fn kernel_sqrt(self) -> Self;
@@ -127,8 +130,12 @@ pub trait Float:
 
 macro_rules! impl_float {
     ($t:ident, $bits:ty, $signed:ty, $vec2:ty, $vec3:ty, $digits:expr,
-     $sqrt:path, $ln_1p:path, $ln_1p_wide:path, $ln:path, $exp:path, $exp_m1:path, $sin_cos_turns:path) => {
+     $sign_bit:path, $sqrt:path, $ln_1p:path, $ln_1p_wide:path, $ln:path, $exp:path, $exp_m1:path, $sin_cos_turns:path) => {
         impl Float for $t {
+            #[inline(always)]
+            fn kernel_sign_bit_as_unit(self) -> Self {
+                $sign_bit(self)
+            }
             #[inline(always)]
             fn kernel_sqrt(self) -> Self {
                 $sqrt(self)
@@ -237,6 +244,7 @@ impl_float!(
     glam::Vec2,
     glam::Vec3,
     24,
+    kernels::sign_bit_as_unit_f32,
     kernels::sqrt_f32,
     kernels::ln_1p_f32,
     kernels::ln_1p_wide_f32,
@@ -252,6 +260,7 @@ impl_float!(
     glam::DVec2,
     glam::DVec3,
     53,
+    kernels::sign_bit_as_unit_f64,
     kernels::sqrt_f64,
     kernels::ln_1p_f64,
     kernels::ln_1p_f64,

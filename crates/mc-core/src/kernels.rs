@@ -41,24 +41,51 @@
 
 use crate::Float;
 
-/// `if condition { a } else { b }` for finite `a` and `b`, computed as `t·a + (1 − t)·b` with
-/// `t ∈ {0, 1}`, which is exact, and never a branch.
+/// 1 if the sign bit of `x` is set (`x < 0`, `−0`, a negative NaN), else 0: a comparison as a
+/// number, read from the bits.
 ///
-/// For choices as random as the sample (a quadrant, a case of a warp): baseline x86-64 has no
-/// conditional move for floats, so the compiler turns a plain select of two computed values
-/// into a branch, which such data mispredicts half the time (about 20 cycles each). An
-/// infinite or NaN operand makes the result NaN even when it is not chosen.
+/// With [`blend`] it replaces a select on data as random as the sample (a quadrant, a case of a
+/// warp): baseline x86-64 has no conditional move for floats, so the compiler turns a select of
+/// two computed values into a branch, which such data mispredicts half the time (about 20
+/// cycles each). A `bool` turned into 0.0/1.0 is recognized and turned back into that branch;
+/// a bit shifted out of the float is not.
 ///
 /// ```
-/// use mc_core::kernels::select_finite;
-/// assert_eq!(select_finite(true, 2.5f32, -1.0), 2.5);
-/// assert_eq!(select_finite(false, 2.5f64, -1.0), -1.0);
+/// use mc_core::kernels::sign_bit_as_unit;
+/// assert_eq!(sign_bit_as_unit(-2.0f32), 1.0);
+/// assert_eq!(sign_bit_as_unit(-0.0f64), 1.0);
+/// assert_eq!(sign_bit_as_unit(0.0f64), 0.0);
 /// ```
 #[inline(always)]
-pub fn select_finite<F: Float>(condition: bool, a: F, b: F) -> F {
-    // A select of two constants compiles to a mask, not a branch.
-    let t = if condition { F::ONE } else { F::ZERO };
+pub fn sign_bit_as_unit<F: Float>(x: F) -> F {
+    x.kernel_sign_bit_as_unit()
+}
+
+/// `t·a + (1 − t)·b` for `t` in {0, 1}: exactly `a` (t = 1) or `b` (t = 0) when both are finite;
+/// an infinite or NaN operand gives NaN even when it is not chosen. Never a branch.
+///
+/// ```
+/// use mc_core::kernels::{blend, sign_bit_as_unit};
+/// let (x, y) = (0.3f64, 0.7);
+/// // min(x, y) without a branch: t = 1 when y − x < 0.
+/// let t = sign_bit_as_unit(y - x);
+/// assert_eq!(blend(t, y, x), 0.3);
+/// ```
+#[inline(always)]
+pub fn blend<F: Float>(t: F, a: F, b: F) -> F {
     t * a + (F::ONE - t) * b
+}
+
+/// [`sign_bit_as_unit`] for f32, computed in the bits: 2²³ + s − 2²³ with s the sign bit.
+#[inline(always)]
+pub fn sign_bit_as_unit_f32(x: f32) -> f32 {
+    f32::from_bits(0x4b00_0000 | (x.to_bits() >> 31)) - 8_388_608.0
+}
+
+/// [`sign_bit_as_unit`] for f64, computed in the bits: 2⁵² + s − 2⁵² with s the sign bit.
+#[inline(always)]
+pub fn sign_bit_as_unit_f64(x: f64) -> f64 {
+    f64::from_bits(0x4330_0000_0000_0000 | (x.to_bits() >> 63)) - 4_503_599_627_370_496.0
 }
 
 /// √x, correctly rounded (IEEE 754), NaN below −0.
@@ -435,11 +462,13 @@ fn sin_cos_turns_in_f64<const N: usize, const M: usize>(
     let z = f * f;
     let s = f * polynomial(z, sine);
     let c = polynomial(z, cosine);
-    // The quadrant is as random as t: an arithmetic select, never a branch the CPU would
-    // mispredict (s and c are finite here; a NaN t is replaced below).
-    let odd = quadrant & 1 != 0;
-    let a = select_finite(odd, c, s);
-    let b = select_finite(odd, s, c);
+    // The quadrant is as random as t, so the swap is arithmetic ([`blend`]), never a branch the
+    // CPU would mispredict: odd = q mod 2 as 0.0 or 1.0 from the bits (2⁵² + (q mod 2) − 2⁵²,
+    // exact), which the compiler cannot turn back into a select. s and c are finite here; a
+    // NaN t is replaced below.
+    let odd = f64::from_bits(0x4330_0000_0000_0000 | (quadrant & 1)) - 4_503_599_627_370_496.0;
+    let a = blend(odd, c, s);
+    let b = blend(odd, s, c);
     let sin = f64::from_bits(a.to_bits() ^ ((quadrant & 2) << 62));
     let cos = f64::from_bits(b.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
     if t.abs() <= 1_099_511_627_776.0 {

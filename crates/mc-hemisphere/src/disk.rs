@@ -32,20 +32,20 @@ pub(crate) fn concentric_sample<F: Float>(u: [F; 2]) -> ConcentricPoint<F> {
     // |a| ≥ |b| decided exactly, on the distances to the square's edge (the rounded a and b can
     // tie when they should not, e.g. u = (tiny, 0)).
     let (m0, m1) = (distance_to_edge(u[0]), distance_to_edge(u[1]));
-    let a_dominates = m0 <= m1;
-    // Which case holds is as random as u: arithmetic selects of finite values
-    // (kernels::select_finite), never branches the CPU would mispredict.
-    let pick = |a_case: F, b_case: F| kernels::select_finite(a_dominates, a_case, b_case);
+    // Which case holds is as random as u, so the choices are arithmetic (kernels::blend of
+    // finite values), never branches the CPU would mispredict: b_dominates is 1 when m1 < m0.
+    let b_dominates = kernels::sign_bit_as_unit(m1 - m0);
+    let pick = |a_case: F, b_case: F| kernels::blend(b_dominates, b_case, a_case);
     let (radius, numerator, one_minus_r) = (pick(a, b), pick(b, a), F::TWO * pick(m0, m1));
     // The radius is 0 only at the centre u = (½, ½), where the ratio is taken as 0.
     let ratio = numerator / radius;
     let ratio = if radius == F::ZERO { F::ZERO } else { ratio };
     let (sin_t, cos_t) = kernels::sin_cos_turns(ratio * F::from_f64(0.125));
     let (sin_phi, cos_phi) = (pick(sin_t, cos_t), pick(cos_t, sin_t));
-    // |radius| recomputed from the exact 1 − r, so that x, y and 1 − r agree; the sign as a
-    // select (libm's copysign is an out-of-line call). radius is never −0.
+    // |radius| recomputed from the exact 1 − r, so that x, y and 1 − r agree, with the sign of
+    // the radius (never −0): r − 2r = −r exactly.
     let r = F::ONE - one_minus_r;
-    let signed_r = kernels::select_finite(radius < F::ZERO, -r, r);
+    let signed_r = r - F::TWO * kernels::sign_bit_as_unit(radius) * r;
     ConcentricPoint {
         x: signed_r * cos_phi,
         y: signed_r * sin_phi,
