@@ -31,4 +31,4 @@ pub use mc_estimate as estimate;
 
 pub use mc_core::{Float, Sampler, UniformSource};
 #[cfg(feature = "rng")]
-pub use mc_rng::Pcg32;
+pub use mc_rng::{Pcg32, Pcg32x4};

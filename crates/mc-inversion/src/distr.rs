@@ -51,8 +51,9 @@ impl<F: Float> Distribution<F::Vec2> for PiecewiseConstant2D<F> {
 /// Draws an index.
 #[cfg(feature = "alloc")]
 impl<F: Float> Distribution<usize> for AliasTable<F> {
+    /// The index-only path of [`Sampler::sample`](mc_core::Sampler::sample).
     #[inline]
     fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> usize {
-        self.sample_discrete(canonical::<F, R>(rng)).index
+        mc_core::Sampler::sample(self, canonical::<F, R>(rng))
     }
 }
