@@ -42,3 +42,21 @@ fn f32_exponential_other_rates_add_at_most_the_division() {
         assert!(worst <= 2, "rate {rate}: worst error {worst} ulps");
     }
 }
+
+/// For λ a power of two the f64 sampler multiplies by 1/λ instead of dividing; that must be the
+/// same value bit for bit, and the same as the kernel divided by λ.
+#[test]
+fn f64_power_of_two_rates_multiply_exactly() {
+    for rate in [1.0f64, 2.0, 0.25, 1024.0, 2f64.powi(-40)] {
+        let exponential = Exponential::<f64>::new(rate).unwrap();
+        for k in (0u64..1 << 20).step_by(STRIDE).chain([(1 << 20) - 1]) {
+            let u = f64::from_canonical_u64(k << 44 | 0x0000_0abc_def1_2345);
+            let expected = -mc_core::kernels::ln_1p(-u) / rate;
+            assert_eq!(
+                exponential.sample(u).to_bits(),
+                expected.to_bits(),
+                "rate {rate}, u {u:e}"
+            );
+        }
+    }
+}
