@@ -451,7 +451,9 @@ pub fn run(plan: &Plan, threads: usize, report: &mut Report) {
         ulp_limit: limit,
     };
     sweep(&exponential(1.0, 1), plan, threads, report);
-    let mut second = exponential(3.7, 2);
+    // The f32 sampler evaluates −ln_1p(−u)·(1/λ) in f64 and rounds once, so a rate whose
+    // division rounds is held to the same 1 ulp.
+    let mut second = exponential(3.7, 1);
     second.name.push_str(" (sampled)");
     sweep(&second, &secondary, threads, report);
 
