@@ -174,20 +174,18 @@ impl<F: Float, I: FnMut(&[F; D]) -> F, const D: usize> Estimator<F> for UniformB
         count: u64,
         into: &mut Accumulator,
     ) {
+        if self.volume == 0.0 {
+            for _ in 0..count {
+                into.push(0.0);
+            }
+            return;
+        }
         let mut point = self.lower;
         for index in first_index..first_index + count {
-            if self.volume == 0.0 {
-                into.push(0.0);
-                continue;
-            }
             source.start_sample(index);
-            for (dimension, x) in point.iter_mut().enumerate() {
-                *x = affine(
-                    self.lower[dimension],
-                    self.upper[dimension],
-                    self.width[dimension],
-                    source.next_1d(),
-                );
+            let bounds = self.lower.iter().zip(&self.upper).zip(&self.width);
+            for (x, ((lower, upper), width)) in point.iter_mut().zip(bounds) {
+                *x = affine(*lower, *upper, *width, source.next_1d());
             }
             into.push(self.volume * (self.integrand)(&point).into_f64());
         }

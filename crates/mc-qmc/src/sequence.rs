@@ -7,12 +7,11 @@ use crate::sobol::STEPPED_DIMENSIONS;
 use crate::{PointSet, QmcError};
 
 /// One dimension's memory in a [`SequenceCursor`]: the point `next_index − 1`, its
-/// unscrambled value and that value bit-reversed.
+/// unscrambled value in the low half of `both` and that value bit-reversed in the high half.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct CursorSlot {
     pub(crate) next_index: u64,
-    pub(crate) value: u32,
-    pub(crate) reversed: u32,
+    pub(crate) both: u64,
 }
 
 /// What a [`Sequence`] remembers of the points it has produced, so that a point set can step
@@ -34,8 +33,7 @@ impl SequenceCursor {
         Self {
             slots: [CursorSlot {
                 next_index: 1,
-                value: 0,
-                reversed: 0,
+                both: 0,
             }; STEPPED_DIMENSIONS],
         }
     }
@@ -182,8 +180,16 @@ impl<F: Float, P: PointSet<F>> UniformSource<F> for Sequence<P> {
             Ok(x) => x,
             Err(error) => {
                 self.error.get_or_insert(error);
-                F::from_canonical_u64(hash3(0xfa11_bac4, self.index, dimension as u64))
+                fallback_uniform(self.index, dimension)
             }
         }
     }
+}
+
+/// The independent uniform returned in place of an out-of-range coordinate. Kept out of line,
+/// so that the compiler does not hoist its hashing into the in-range path.
+#[cold]
+#[inline(never)]
+fn fallback_uniform<F: Float>(index: u64, dimension: u32) -> F {
+    F::from_canonical_u64(hash3(0xfa11_bac4, index, dimension as u64))
 }

@@ -68,14 +68,13 @@ static DIRECTIONS: [[u32; 32]; SOBOL_TABLE_DIMENSIONS] = build_directions();
 /// point to the next, and whose randomization words [`Sobol`] keeps at hand.
 pub(crate) const STEPPED_DIMENSIONS: usize = 16;
 
-/// `STEP[d][t] = v_{d,0} ⊕ … ⊕ v_{d,t}`: going from index `i − 1` to `i` flips index bits
-/// `0..=t` with `t` the number of trailing zeros of `i`, so the Sobol value changes by this one
-/// word. Entry `[d][t]` of `STEP_REVERSED` is the same word bit-reversed.
-static STEP: [[u32; 32]; STEPPED_DIMENSIONS] = build_steps(false);
-static STEP_REVERSED: [[u32; 32]; STEPPED_DIMENSIONS] = build_steps(true);
+/// `STEPS[d][t]` holds `w = v_{d,0} ⊕ … ⊕ v_{d,t}` in its low half and `R(w)` in its high
+/// half: going from index `i − 1` to `i` flips index bits `0..=t` with `t` the number of
+/// trailing zeros of `i`, so the Sobol value changes by `w`, and its bit reversal by `R(w)`.
+static STEPS: [[u64; 32]; STEPPED_DIMENSIONS] = build_steps();
 
-const fn build_steps(reversed: bool) -> [[u32; 32]; STEPPED_DIMENSIONS] {
-    let mut table = [[0u32; 32]; STEPPED_DIMENSIONS];
+const fn build_steps() -> [[u64; 32]; STEPPED_DIMENSIONS] {
+    let mut table = [[0u64; 32]; STEPPED_DIMENSIONS];
     let mut d = 0;
     while d < STEPPED_DIMENSIONS {
         let v = direction_vectors(&JOE_KUO_6_21201[d]);
@@ -83,11 +82,7 @@ const fn build_steps(reversed: bool) -> [[u32; 32]; STEPPED_DIMENSIONS] {
         let mut t = 0;
         while t < 32 {
             prefix ^= v[t];
-            table[d][t] = if reversed {
-                prefix.reverse_bits()
-            } else {
-                prefix
-            };
+            table[d][t] = prefix as u64 | ((prefix.reverse_bits() as u64) << 32);
             t += 1;
         }
         d += 1;
@@ -172,24 +167,25 @@ fn unscrambled_in_sequence(
     dimension: usize,
     cursor: &mut SequenceCursor,
 ) -> (u32, u32) {
-    if let Some(slot) = cursor.slots.get_mut(dimension) {
-        let next = index as u64 + 1;
-        if slot.next_index == index as u64 {
-            // The slot holds point index − 1 (next_index ≥ 1, so index ≥ 1 here).
-            let t = (index.trailing_zeros() & 31) as usize;
-            slot.value ^= STEP[dimension][t];
-            slot.reversed ^= STEP_REVERSED[dimension][t];
-        } else if slot.next_index != next {
-            let x = sobol_u32_unchecked(index, dimension);
-            slot.value = x;
-            slot.reversed = x.reverse_bits();
+    let both = match (cursor.slots.get_mut(dimension), STEPS.get(dimension)) {
+        (Some(slot), Some(steps)) => {
+            let next = index as u64 + 1;
+            if slot.next_index == index as u64 {
+                // The slot holds point index − 1 (next_index ≥ 1, so index ≥ 1 here).
+                slot.both ^= steps[(index.trailing_zeros() & 31) as usize];
+            } else if slot.next_index != next {
+                let x = sobol_u32_unchecked(index, dimension);
+                slot.both = x as u64 | ((x.reverse_bits() as u64) << 32);
+            }
+            slot.next_index = next;
+            slot.both
         }
-        slot.next_index = next;
-        (slot.value, slot.reversed)
-    } else {
-        let x = sobol_u32_unchecked(index, dimension);
-        (x, x.reverse_bits())
-    }
+        _ => {
+            let x = sobol_u32_unchecked(index, dimension);
+            return (x, x.reverse_bits());
+        }
+    };
+    (both as u32, (both >> 32) as u32)
 }
 
 /// The XOR over the four bytes of `r` of the table entries: dimensions 0–3 of the Sobol
@@ -292,11 +288,10 @@ pub enum SobolScramble {
 pub struct Sobol {
     scramble: SobolScramble,
     seed: u64,
-    /// The randomization word of dimensions `0..16`: the 64-bit shift for
-    /// [`SobolScramble::DigitalShift`], the Owen seed for [`SobolScramble::Owen`], 0 for none.
-    words: [u64; STEPPED_DIMENSIONS],
-    /// The Laine–Karras keys of those Owen seeds.
-    keys: [ScrambleKey; STEPPED_DIMENSIONS],
+    /// The randomization word of dimensions `0..16` (the 64-bit shift for
+    /// [`SobolScramble::DigitalShift`], the Owen seed for [`SobolScramble::Owen`], 0 for none)
+    /// with the Laine–Karras key of the Owen seed.
+    words: [(u64, ScrambleKey); STEPPED_DIMENSIONS],
 }
 
 /// The 64-bit digital shift of `dimension`.
@@ -326,19 +321,17 @@ impl Sobol {
     /// scramble (ignored by [`SobolScramble::None`]).
     #[inline]
     pub const fn new(scramble: SobolScramble, seed: u64) -> Self {
-        let mut words = [0u64; STEPPED_DIMENSIONS];
-        let mut keys = [ScrambleKey::new(0); STEPPED_DIMENSIONS];
+        let mut words = [(0u64, ScrambleKey::new(0)); STEPPED_DIMENSIONS];
         let mut d = 0;
         while d < STEPPED_DIMENSIONS {
-            words[d] = randomization_word(scramble, seed, d as u32);
-            keys[d] = ScrambleKey::new(seed32(words[d]));
+            let word = randomization_word(scramble, seed, d as u32);
+            words[d] = (word, ScrambleKey::new(seed32(word)));
             d += 1;
         }
         Self {
             scramble,
             seed,
             words,
-            keys,
         }
     }
 
@@ -383,7 +376,7 @@ impl Sobol {
     #[inline(always)]
     fn word(&self, dimension: u32) -> u64 {
         match self.words.get(dimension as usize) {
-            Some(word) => *word,
+            Some((word, _)) => *word,
             None => randomization_word(self.scramble, self.seed, dimension),
         }
     }
@@ -398,12 +391,9 @@ impl Sobol {
                 to_unit(x ^ (shift >> 32) as u32, || shift)
             }
             SobolScramble::Owen => {
-                let (seed, key) = match (
-                    self.words.get(dimension as usize),
-                    self.keys.get(dimension as usize),
-                ) {
-                    (Some(seed), Some(key)) => (*seed, *key),
-                    _ => {
+                let (seed, key) = match self.words.get(dimension as usize) {
+                    Some(word_and_key) => *word_and_key,
+                    None => {
                         let seed = owen_word(self.seed, dimension);
                         (seed, ScrambleKey::new(seed32(seed)))
                     }
