@@ -9,12 +9,18 @@
 //! - **Estimators** ([`estimators`]): offsets of 10¹², 10⁹ samples in one accumulator,
 //!   injected NaN/∞, a merge tree of 10⁴ accumulators.
 //! - **Radical inverse** ([`qmc`]): mc-qmc's Halton bases at indices near `u64::MAX`.
+//! - **Math kernels** ([`kernels`]): mc-core's `ln_1p`, `ln`, `exp`, `exp_m1` and
+//!   `sin_cos_turns` against a double-double reference ([`reference`](mod@reference)),
+//!   exhaustively over their f32 domains (sampled in `--quick`) and on 1.2·10⁸ f64 inputs per
+//!   kernel plus every edge.
 //!
 //! It prints a Markdown table of every check's worst case and exits non-zero on any violation.
 
 mod estimators;
 mod extreme;
+mod kernels;
 mod qmc;
+mod reference;
 mod report;
 mod sweep;
 mod warps;
@@ -24,8 +30,7 @@ use std::time::Instant;
 
 use report::Report;
 
-const USAGE: &str =
-    "usage: cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc] [--threads N]";
+const USAGE: &str = "usage: cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc|kernels] [--threads N]";
 
 /// Runs the suite; `args` are the arguments after `stress`.
 pub fn run(args: &[String]) -> ExitCode {
@@ -40,7 +45,8 @@ pub fn run(args: &[String]) -> ExitCode {
             "--quick" => quick = true,
             "--only" => match it.next() {
                 Some(v)
-                    if ["sweep", "warps", "extreme", "estimators", "qmc"].contains(&v.as_str()) =>
+                    if ["sweep", "warps", "extreme", "estimators", "qmc", "kernels"]
+                        .contains(&v.as_str()) =>
                 {
                     only = Some(v.clone())
                 }
@@ -91,6 +97,7 @@ pub fn run(args: &[String]) -> ExitCode {
         estimators::run(quick, threads, r)
     });
     part("qmc", &mut report, &|r| qmc::run(quick, r));
+    part("kernels", &mut report, &|r| kernels::run(quick, threads, r));
     print!("{}", report.markdown());
     let failed = report.failed_rows();
     let timing: Vec<String> = timings
