@@ -106,14 +106,17 @@ where
     // so the result is the serial left fold of estimate_chunked whatever ran where.
     while first_chunk < chunks {
         let wave = (chunks - first_chunk).min(WAVE);
-        // One chunk per rayon job. By default rayon stops splitting after about log₂(threads)
+        // Small rayon jobs: by default rayon stops splitting after about log₂(threads)
         // halvings and runs the rest of each piece sequentially, where no idle thread can
-        // steal from it: a thread slowed down near the end (another process, a late wake-up)
-        // then holds up to a quarter of the chunks while the others wait. With single-chunk
-        // pieces the others take over everything but the chunk in progress.
+        // steal from it, so a thread slowed down near the end (another process, a late
+        // wake-up) holds up to a quarter of the chunks while the others wait. Pieces of at
+        // most 1/64 of a thread's share (one chunk when there are few) leave the others
+        // everything but the piece in progress, and keep the cost of a job negligible
+        // when there are many small chunks.
+        let piece = (wave as usize / (rayon::current_num_threads() * 64)).max(1);
         (0..wave as usize)
             .into_par_iter()
-            .with_max_len(1)
+            .with_max_len(piece)
             .map(|offset| {
                 let chunk = first_chunk + offset as u64;
                 chunk_accumulator(&make_estimator, &make_source, samples, chunk_size, chunk)
