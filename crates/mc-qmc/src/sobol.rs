@@ -7,6 +7,7 @@ use crate::hash::{
     ScrambleKey, hash2, hash3, laine_karras_keyed, mix64, nested_uniform_scramble, seed32,
 };
 use crate::joe_kuo::{JOE_KUO_6_21201, SOBOL_ROW_WIDTH, SOBOL_TABLE_DIMENSIONS};
+use crate::sequence::CursorSlot;
 use crate::{PointSet, QmcError, SequenceCursor};
 
 /// The number of Sobol dimensions in the built-in Joe–Kuo table.
@@ -158,34 +159,21 @@ fn sobol_u32_unchecked(index: u32, dimension: usize) -> u32 {
     x
 }
 
-/// The unscrambled value of point `index` in `dimension`, and its bit reversal, stepped from
-/// the cursor's previous point of that dimension when that point is `index − 1` (one XOR),
-/// evaluated from the index otherwise; the cursor then holds point `index`.
+/// The unscrambled value of point `index` (low half) and its bit reversal (high half) in the
+/// dimension of `slot` and `steps`, stepped from the slot's previous point when that point is
+/// `index − 1` (one XOR), evaluated from the index otherwise; the slot then holds `index`.
 #[inline(always)]
-fn unscrambled_in_sequence(
-    index: u32,
-    dimension: usize,
-    cursor: &mut SequenceCursor,
-) -> (u32, u32) {
-    let both = match (cursor.slots.get_mut(dimension), STEPS.get(dimension)) {
-        (Some(slot), Some(steps)) => {
-            let next = index as u64 + 1;
-            if slot.next_index == index as u64 {
-                // The slot holds point index − 1 (next_index ≥ 1, so index ≥ 1 here).
-                slot.both ^= steps[(index.trailing_zeros() & 31) as usize];
-            } else if slot.next_index != next {
-                let x = sobol_u32_unchecked(index, dimension);
-                slot.both = x as u64 | ((x.reverse_bits() as u64) << 32);
-            }
-            slot.next_index = next;
-            slot.both
-        }
-        _ => {
-            let x = sobol_u32_unchecked(index, dimension);
-            return (x, x.reverse_bits());
-        }
-    };
-    (both as u32, (both >> 32) as u32)
+fn step_slot(slot: &mut CursorSlot, steps: &[u64; 32], index: u32, dimension: usize) -> u64 {
+    let next = index as u64 + 1;
+    if slot.next_index == index as u64 {
+        // The slot holds point index − 1 (next_index ≥ 1, so index ≥ 1 here).
+        slot.both ^= steps[(index.trailing_zeros() & 31) as usize];
+    } else if slot.next_index != next {
+        let x = sobol_u32_unchecked(index, dimension);
+        slot.both = x as u64 | ((x.reverse_bits() as u64) << 32);
+    }
+    slot.next_index = next;
+    slot.both
 }
 
 /// The XOR over the four bytes of `r` of the table entries: dimensions 0–3 of the Sobol
@@ -384,22 +372,26 @@ impl Sobol {
     /// Randomizes the unscrambled value `x` of `dimension` (`reversed` = its bit reversal).
     #[inline(always)]
     fn randomize<F: Float>(&self, x: u32, reversed: u32, dimension: u32) -> F {
+        let (word, key) = match self.words.get(dimension as usize) {
+            Some(word_and_key) => *word_and_key,
+            None => {
+                let word = randomization_word(self.scramble, self.seed, dimension);
+                (word, ScrambleKey::new(seed32(word)))
+            }
+        };
+        self.randomize_with(x, reversed, word, key)
+    }
+
+    /// Randomizes `x` (`reversed` = its bit reversal) with a dimension's randomization word
+    /// and, for Owen scrambling, the word's key.
+    #[inline(always)]
+    fn randomize_with<F: Float>(&self, x: u32, reversed: u32, word: u64, key: ScrambleKey) -> F {
         match self.scramble {
             SobolScramble::None => F::from_canonical_u32(x),
-            SobolScramble::DigitalShift => {
-                let shift = self.word(dimension);
-                to_unit(x ^ (shift >> 32) as u32, || shift)
-            }
+            SobolScramble::DigitalShift => to_unit(x ^ (word >> 32) as u32, || word),
             SobolScramble::Owen => {
-                let (seed, key) = match self.words.get(dimension as usize) {
-                    Some(word_and_key) => *word_and_key,
-                    None => {
-                        let seed = owen_word(self.seed, dimension);
-                        (seed, ScrambleKey::new(seed32(seed)))
-                    }
-                };
                 to_unit(laine_karras_keyed(reversed, key).reverse_bits(), || {
-                    owen_low_bits(x, seed)
+                    owen_low_bits(x, word)
                 })
             }
         }
@@ -462,9 +454,14 @@ impl<F: Float> PointSet<F> for Sobol {
         cursor: &mut SequenceCursor,
     ) -> Result<F, QmcError> {
         let index = checked_index(index)?;
-        check_dimension(dimension)?;
-        let (x, reversed) = unscrambled_in_sequence(index, dimension as usize, cursor);
-        Ok(self.randomize(x, reversed, dimension))
+        let d = dimension as usize;
+        if let (Some(slot), Some(steps), Some(&(word, key))) =
+            (cursor.slots.get_mut(d), STEPS.get(d), self.words.get(d))
+        {
+            let both = step_slot(slot, steps, index, d);
+            return Ok(self.randomize_with(both as u32, (both >> 32) as u32, word, key));
+        }
+        self.sample_f(index, dimension)
     }
     #[inline]
     fn reseeded(&self, seed: u64) -> Self {
