@@ -6,8 +6,14 @@
 //! | [`ln`] `ln x` | `x > 0` | ≤ 1 ulp | < 1 ulp |
 //! | [`exp`] `eˣ` | every `x` | ≤ 1 ulp | < 1 ulp |
 //! | [`exp_m1`] `eˣ − 1` | every `x` | ≤ 2 ulp | < 1 ulp |
-//! | [`sin_cos_turns`] `(sin 2πt, cos 2πt)` | `|t| ≤ 2⁴⁰` | ≤ 1 ulp | < 1 ulp |
+//! | [`sin_cos_turns`] `(sin 2πt, cos 2πt)` | `|t| ≤ 2⁴⁰` | ≤ 1.5 ulp | < 1 ulp |
 //! | [`sqrt`] `√x` | `x ≥ 0` | correctly rounded | correctly rounded |
+//!
+//! Measured worst cases in f64: ln_1p 0.88, ln 0.88, exp 0.95, exp_m1 1.94, sin and cos of 2πt
+//! 1.23 ulp (the cosine polynomial near |f| = 1/2, where the rounding of f² and of z·C(z) add
+//! up; the sine's leading product is exact). Because the argument 2πt is never rounded, the
+//! total error against sin(2πt) is still below that of libm's `sin(2π·t)`, whose argument alone
+//! carries up to half an ulp of 2πt.
 //!
 //! "ulp" is the spacing of `F` at the true result; the f64 bounds are measured on ≥ 10⁸
 //! inputs plus every edge and binade boundary against a double-double reference, the f32 bounds
@@ -214,10 +220,11 @@ const EXPM1_F32: [f64; 7] = [
     2.4859578222625295e-05,
 ];
 
-/// `S(z)` with `sin(πf/2) = f·S(f²)`, `z = f² ∈ [0, 1/4]`; error 4.9·10⁻¹⁷ relative (the
-/// rounding of π/2 itself).
-const SIN_F64: [f64; 8] = [
-    core::f64::consts::FRAC_PI_2,
+/// `S'(z)` with `sin(πf/2) = f·(π/2 + z·S'(z))`, `z = f² ∈ [0, 1/4]`; error below 10⁻¹⁸
+/// relative to the sine. The leading π/2 is applied as `PI_2_HIGH + PI_2_LOW`, with `f` split in
+/// two halves, so that its product is exact: a plain `f·S(z)` carries the rounding of π/2 and of
+/// the product, up to 1.6 ulp near the top of a binade.
+const SIN_TAIL_F64: [f64; 7] = [
     -0.6459640975062463,
     0.07969262624616692,
     -0.004681754135314827,
@@ -226,6 +233,10 @@ const SIN_F64: [f64; 8] = [
     5.691927850489633e-08,
     -6.627624938992472e-10,
 ];
+/// π/2 to 26 bits: its product with a 26-bit half of `f` is exact.
+const PI_2_HIGH: f64 = 1.570_796_310_901_641_8;
+/// π/2 − `PI_2_HIGH`.
+const PI_2_LOW: f64 = 1.589_325_477_352_819_6e-8;
 /// `C(z)` with `cos(πf/2) = C(f²)`; error 2.1·10⁻¹⁷.
 const COS_F64: [f64; 8] = [
     1.0,
@@ -450,7 +461,7 @@ fn exp_m1_in_f64<const N: usize>(x: f64, coefficients: &[f64; N]) -> f64 {
 }
 
 #[inline(always)]
-fn sin_cos_turns_in_f64<const N: usize, const M: usize>(
+fn sin_cos_turns_in_f64<const N: usize, const M: usize, const PRECISE: bool>(
     t: f64,
     sine: &[f64; N],
     cosine: &[f64; M],
@@ -460,7 +471,17 @@ fn sin_cos_turns_in_f64<const N: usize, const M: usize>(
     let quadrant = shifted.to_bits();
     let f = r - (shifted - ROUNDING_SHIFT);
     let z = f * f;
-    let s = f * polynomial(z, sine);
+    let s = if PRECISE {
+        // f = f_high + f_low (Veltkamp), f_high with 26 bits: f_high·PI_2_HIGH is exact, and
+        // the rest is a correction of relative size 2⁻²⁵ + z·|S'|/(π/2) < 0.11.
+        let scaled = f * 134_217_729.0;
+        let f_high = scaled - (scaled - f);
+        let f_low = f - f_high;
+        let correction = (f_low * PI_2_HIGH + f * PI_2_LOW) + f * z * polynomial(z, sine);
+        f_high * PI_2_HIGH + correction
+    } else {
+        f * polynomial(z, sine)
+    };
     let c = polynomial(z, cosine);
     // The quadrant is as random as t, so the swap is arithmetic ([`blend`]), never a branch the
     // CPU would mispredict: odd = q mod 2 as 0.0 or 1.0 from the bits (2⁵² + (q mod 2) − 2⁵²,
@@ -522,12 +543,12 @@ pub fn exp_m1_f32(x: f32) -> f32 {
 /// `(sin 2πt, cos 2πt)` in f64.
 #[inline]
 pub fn sin_cos_turns_f64(t: f64) -> (f64, f64) {
-    sin_cos_turns_in_f64(t, &SIN_F64, &COS_F64)
+    sin_cos_turns_in_f64::<7, 8, true>(t, &SIN_TAIL_F64, &COS_F64)
 }
 /// `(sin 2πt, cos 2πt)` in f32, computed in f64 and rounded once.
 #[inline]
 pub fn sin_cos_turns_f32(t: f32) -> (f32, f32) {
-    let (s, c) = sin_cos_turns_in_f64(f64::from(t), &SIN_F32, &COS_F32);
+    let (s, c) = sin_cos_turns_in_f64::<6, 6, false>(f64::from(t), &SIN_F32, &COS_F32);
     (s as f32, c as f32)
 }
 

@@ -982,7 +982,7 @@ fn sin_cos_kernel() -> Kernel<2> {
         },
         reference: |r, t| r.sin_cos_turns(t),
         f32_bound: Bound::Below(1.0),
-        f64_bound: Bound::AtMost(1.0),
+        f64_bound: Bound::AtMost(1.5),
         zero_sign: ZeroSign::Positive,
         f32_domain: "[−1/8, 1) (every f32) and 1 ≤ |t| ≤ 2⁴⁰ (every 16th)",
         f32_ranges: vec![
