@@ -9,7 +9,7 @@
 //!   2·10⁵ seeds. `--samples N` overrides the KS and χ² counts.
 //! - `cargo xtask sample <SAMPLER> ...`: samples for outside tools (see [`sample`]).
 //! - `cargo xtask stress ...`: exhaustive and edge sweeps (see [`stress`]).
-//! - `cargo xtask bench [--quick] [--smoke] ...`: run time against error (see [`bench`]).
+//! - `cargo xtask bench [--quick] [--smoke] ...`: run time against error (see [`mod@bench`]).
 //! - `cargo xtask bench --peers [--quick] [--only BENCH,...] [--no-run]`: runs every criterion
 //!   bench of `montecarlo-benches` side by side with its peers (fat-LTO `[profile.bench]`,
 //!   baseline target) and writes `target/bench/ratios.md`: one row per pair, ours/peer in f32
@@ -31,7 +31,7 @@ mod validate;
 
 use std::time::Instant;
 
-const USAGE: &str = "usage: cargo xtask validate [--quick] [--seed S] [--filter NAME] [--samples N] [--out DIR]\n       cargo xtask sample <SAMPLER> [--PARAM VALUE]... [--precision f32|f64] [--n N] [--seed S] [--u-from-stdin] [--pdf]\n       cargo xtask sample --list\n       cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc] [--threads N]\n       cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]\n       cargo xtask bench --peers [--quick] [--only BENCH[,BENCH...]] [--no-run] [--criterion-dir DIR] [--out DIR]";
+const USAGE: &str = "usage: cargo xtask validate [--quick] [--seed S] [--filter NAME] [--samples N] [--out DIR]\n       cargo xtask sample <SAMPLER> [--PARAM VALUE]... [--precision f32|f64] [--n N] [--seed S] [--u-from-stdin] [--pdf]\n       cargo xtask sample --list\n       cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc|kernels] [--threads N]\n       cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]\n       cargo xtask bench --peers [--quick] [--only BENCH[,BENCH...]] [--no-run] [--criterion-dir DIR] [--out DIR]";
 
 struct ValidateOptions {
     quick: bool,
