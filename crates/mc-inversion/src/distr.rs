@@ -9,9 +9,7 @@ use rand::Rng;
 use rand::distr::Distribution;
 
 #[cfg(feature = "alloc")]
-use crate::{
-    AliasTable, DiscreteSampler, PiecewiseConstant1D, PiecewiseConstant2D, PiecewiseLinear1D,
-};
+use crate::{AliasTable, PiecewiseConstant1D, PiecewiseConstant2D, PiecewiseLinear1D};
 use crate::{Exponential, Linear, Tent, TruncatedExponential};
 
 /// One canonical uniform in `[0, 1)` from `rng`.
