@@ -29,16 +29,13 @@ macro_rules! accumulate_for {
             })
         });
         let widened: Vec<f64> = values.iter().map(|&x| f64::from(x)).collect();
-        $group.bench_function(
-            concat!("ours_extend_from_slice_", stringify!($f)),
-            |b| {
-                b.iter(|| {
-                    let mut accumulator = Accumulator::new();
-                    accumulator.extend_from_slice(black_box(&widened));
-                    black_box((accumulator.mean(), accumulator.sample_variance()))
-                })
-            },
-        );
+        $group.bench_function(concat!("ours_extend_from_slice_", stringify!($f)), |b| {
+            b.iter(|| {
+                let mut accumulator = Accumulator::new();
+                accumulator.extend_from_slice(black_box(&widened));
+                black_box((accumulator.mean(), accumulator.sample_variance()))
+            })
+        });
         $group.bench_function(concat!("plain_sum_", stringify!($f)), |b| {
             b.iter(|| {
                 let mut sum = 0.0f64;
