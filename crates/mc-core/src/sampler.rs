@@ -110,6 +110,19 @@ pub trait UniformSource<F: Float> {
         let x = self.next_1d();
         [x, self.next_1d()]
     }
+    /// The next `point.len()` dimensions of the current sample, in `[0, 1)`: `point[k]` is
+    /// what the k-th of that many [`UniformSource::next_1d`] calls returns, and the source
+    /// ends where those calls leave it.
+    ///
+    /// The default is that loop; a source overrides it where a whole point is cheaper in one
+    /// call (the per-call bookkeeping done once). Every override gives the loop's values, bit
+    /// for bit.
+    #[inline]
+    fn next_point(&mut self, point: &mut [F]) {
+        for x in point {
+            *x = self.next_1d();
+        }
+    }
 }
 
 impl<F: Float, S: UniformSource<F> + ?Sized> UniformSource<F> for &mut S {
@@ -124,5 +137,9 @@ impl<F: Float, S: UniformSource<F> + ?Sized> UniformSource<F> for &mut S {
     #[inline]
     fn next_2d(&mut self) -> [F; 2] {
         (**self).next_2d()
+    }
+    #[inline]
+    fn next_point(&mut self, point: &mut [F]) {
+        (**self).next_point(point)
     }
 }
