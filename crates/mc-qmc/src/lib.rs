@@ -112,10 +112,42 @@ pub trait PointSet<F: Float> {
         let _ = cursor;
         self.sample(index, dimension)
     }
+    /// Coordinates `first_dimension, first_dimension + 1, …` (wrapping after `u32::MAX`, as
+    /// [`Sequence`] counts) of point `index` into `point`: exactly `point.len()` calls of
+    /// [`PointSet::sample_in_sequence`], made in one call so that a point set can do the
+    /// per-call work once per point. On the first error it stops and returns it; `point` then
+    /// holds unspecified values. The default is that loop.
+    #[inline]
+    fn sample_point_in_sequence(
+        &self,
+        index: u64,
+        first_dimension: u32,
+        cursor: &mut SequenceCursor,
+        point: &mut [F],
+    ) -> Result<(), QmcError> {
+        sample_point_one_at_a_time(self, index, first_dimension, cursor, point)
+    }
     /// The same point set with another seed (per pixel, per task).
     fn reseeded(&self, seed: u64) -> Self
     where
         Self: Sized;
+}
+
+/// [`PointSet::sample_point_in_sequence`]'s default: one `sample_in_sequence` per coordinate.
+#[inline]
+pub(crate) fn sample_point_one_at_a_time<F: Float, P: PointSet<F> + ?Sized>(
+    point_set: &P,
+    index: u64,
+    first_dimension: u32,
+    cursor: &mut SequenceCursor,
+    point: &mut [F],
+) -> Result<(), QmcError> {
+    let mut dimension = first_dimension;
+    for x in point {
+        *x = point_set.sample_in_sequence(index, dimension, cursor)?;
+        dimension = dimension.wrapping_add(1);
+    }
+    Ok(())
 }
 
 /// Converts a value in `[0, 1]` computed in f64 to `F` by rounding toward zero (to the largest

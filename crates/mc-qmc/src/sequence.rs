@@ -76,6 +76,8 @@ impl Default for SequenceCursor {
 /// **In order.** Consecutive indices are the fast path: the sequence keeps a
 /// [`SequenceCursor`], so a point set such as [`crate::Sobol`] steps each dimension from the
 /// previous point with one XOR. Jumps are allowed and give the same values.
+/// [`UniformSource::next_point`] fills several dimensions in one call
+/// ([`PointSet::sample_point_in_sequence`]), the same values as that many `next_1d` calls.
 #[derive(Clone, Debug)]
 pub struct Sequence<P> {
     point_set: P,
@@ -182,6 +184,46 @@ impl<F: Float, P: PointSet<F>> UniformSource<F> for Sequence<P> {
                 self.error.get_or_insert(error);
                 fallback_uniform(self.index, dimension)
             }
+        }
+    }
+
+    /// The two dimensions in one [`UniformSource::next_point`] call.
+    #[inline]
+    fn next_2d(&mut self) -> [F; 2] {
+        let mut pair = [F::ZERO; 2];
+        UniformSource::<F>::next_point(self, &mut pair);
+        pair
+    }
+
+    /// The whole point from [`PointSet::sample_point_in_sequence`]; if the point set reports
+    /// an error, the point is drawn again one [`UniformSource::next_1d`] at a time, which
+    /// records the error and substitutes the same independent uniforms.
+    #[inline]
+    fn next_point(&mut self, point: &mut [F]) {
+        let first_dimension = self.dimension;
+        match self.point_set.sample_point_in_sequence(
+            self.index,
+            first_dimension,
+            &mut self.cursor,
+            point,
+        ) {
+            // Truncation is the wrapping count: the dimension advances by `len` mod 2³².
+            Ok(()) => self.dimension = first_dimension.wrapping_add(point.len() as u32),
+            Err(_) => self.next_point_one_at_a_time(point),
+        }
+    }
+}
+
+impl<P> Sequence<P> {
+    /// [`UniformSource::next_point`]'s default loop, out of line: the path taken after an error.
+    #[cold]
+    #[inline(never)]
+    fn next_point_one_at_a_time<F: Float>(&mut self, point: &mut [F])
+    where
+        P: PointSet<F>,
+    {
+        for x in point {
+            *x = UniformSource::<F>::next_1d(self);
         }
     }
 }

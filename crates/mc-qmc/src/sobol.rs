@@ -8,7 +8,7 @@ use crate::hash::{
 };
 use crate::joe_kuo::{JOE_KUO_6_21201, SOBOL_ROW_WIDTH, SOBOL_TABLE_DIMENSIONS};
 use crate::sequence::CursorSlot;
-use crate::{PointSet, QmcError, SequenceCursor};
+use crate::{PointSet, QmcError, SequenceCursor, sample_point_one_at_a_time};
 
 /// The number of Sobol dimensions in the built-in Joe–Kuo table.
 pub const SOBOL_DIMENSIONS: u32 = SOBOL_TABLE_DIMENSIONS as u32;
@@ -271,7 +271,9 @@ pub enum SobolScramble {
 /// **Cost.** [`Sobol::new`] hashes the randomization words of the first 16 dimensions once, so
 /// that drawing a coordinate there costs no seed hash. [`Sequence`](crate::Sequence) steps the
 /// first 16 dimensions from point `i − 1` to point `i` with one XOR each (the same values as
-/// random access, see [`PointSet::sample_in_sequence`]).
+/// random access, see [`PointSet::sample_in_sequence`]); its
+/// [`UniformSource::next_point`](mc_core::UniformSource::next_point) draws a whole point there
+/// in one call, with one Owen bit reversal per two dimensions.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Sobol {
     scramble: SobolScramble,
@@ -386,14 +388,85 @@ impl Sobol {
     /// and, for Owen scrambling, the word's key.
     #[inline(always)]
     fn randomize_with<F: Float>(&self, x: u32, reversed: u32, word: u64, key: ScrambleKey) -> F {
-        match self.scramble {
-            SobolScramble::None => F::from_canonical_u32(x),
-            SobolScramble::DigitalShift => to_unit(x ^ (word >> 32) as u32, || word),
-            SobolScramble::Owen => {
-                to_unit(laine_karras_keyed(reversed, key).reverse_bits(), || {
-                    owen_low_bits(x, word)
-                })
+        randomize_as(self.scramble, x, reversed, word, key)
+    }
+
+    /// Steps the dimensions `first_dimension ..` of `point` (all below 16, one cursor slot
+    /// each) to point `index` and randomizes them with `randomize`, which is
+    /// [`randomize_as`] for one fixed scramble, so that the match on the scramble is made once
+    /// per point, not once per coordinate.
+    #[inline(always)]
+    fn step_point<F: Float>(
+        &self,
+        index: u32,
+        first_dimension: usize,
+        slots: &mut [CursorSlot],
+        point: &mut [F],
+        randomize: impl Fn(u32, u32, u64, ScrambleKey) -> F,
+    ) {
+        let steps = STEPS.get(first_dimension..).unwrap_or(&[]);
+        let words = self.words.get(first_dimension..).unwrap_or(&[]);
+        let lanes = slots.iter_mut().zip(steps).zip(words);
+        for (offset, (x, ((slot, steps), &(word, key)))) in point.iter_mut().zip(lanes).enumerate()
+        {
+            let both = step_slot(slot, steps, index, first_dimension + offset);
+            *x = randomize(both as u32, (both >> 32) as u32, word, key);
+        }
+    }
+
+    /// [`Sobol::step_point`] for Owen scrambling, two dimensions at a time so that one 64-bit
+    /// bit reversal ([`reverse_pair`]) serves both scrambled values: the same values as
+    /// [`randomize_as`] with [`SobolScramble::Owen`].
+    #[inline(always)]
+    fn step_point_owen<F: Float>(
+        &self,
+        index: u32,
+        first_dimension: usize,
+        slots: &mut [CursorSlot],
+        point: &mut [F],
+    ) {
+        // Cut to the point's length, so that the four remainders below line up.
+        let end = first_dimension + point.len();
+        let steps = STEPS.get(first_dimension..end).unwrap_or(&[]);
+        let words = self.words.get(first_dimension..end).unwrap_or(&[]);
+        let mut point_pairs = point.chunks_exact_mut(2);
+        let mut slot_pairs = slots.chunks_exact_mut(2);
+        let mut step_pairs = steps.chunks_exact(2);
+        let mut word_pairs = words.chunks_exact(2);
+        let mut dimension = first_dimension;
+        let pairs = (&mut point_pairs)
+            .zip(&mut slot_pairs)
+            .zip(&mut step_pairs)
+            .zip(&mut word_pairs);
+        for (((x, slot), steps), words) in pairs {
+            if let ([x0, x1], [slot0, slot1], [steps0, steps1], [(word0, key0), (word1, key1)]) =
+                (x, slot, steps, words)
+            {
+                let both0 = step_slot(slot0, steps0, index, dimension);
+                let both1 = step_slot(slot1, steps1, index, dimension + 1);
+                let scrambled = reverse_pair(
+                    laine_karras_keyed((both0 >> 32) as u32, *key0),
+                    laine_karras_keyed((both1 >> 32) as u32, *key1),
+                );
+                *x0 = to_unit((scrambled >> 32) as u32, || {
+                    owen_low_bits(both0 as u32, *word0)
+                });
+                *x1 = to_unit(scrambled as u32, || owen_low_bits(both1 as u32, *word1));
             }
+            dimension += 2;
+        }
+        let rest = point_pairs.into_remainder().iter_mut();
+        let rest = rest.zip(slot_pairs.into_remainder().iter_mut());
+        let rest = rest.zip(step_pairs.remainder()).zip(word_pairs.remainder());
+        for (((x, slot), steps), &(word, key)) in rest {
+            let both = step_slot(slot, steps, index, dimension);
+            *x = randomize_as(
+                SobolScramble::Owen,
+                both as u32,
+                (both >> 32) as u32,
+                word,
+                key,
+            );
         }
     }
 
@@ -402,6 +475,25 @@ impl Sobol {
     pub fn sample_f<F: Float>(&self, index: u32, dimension: u32) -> Result<F, QmcError> {
         let x = Self::unscrambled_u32(index, dimension)?;
         Ok(self.randomize(x, x.reverse_bits(), dimension))
+    }
+}
+
+/// [`Sobol`]'s randomization of the unscrambled value `x` (`reversed` = its bit reversal) with
+/// a dimension's randomization word and, for Owen scrambling, the word's key.
+#[inline(always)]
+fn randomize_as<F: Float>(
+    scramble: SobolScramble,
+    x: u32,
+    reversed: u32,
+    word: u64,
+    key: ScrambleKey,
+) -> F {
+    match scramble {
+        SobolScramble::None => F::from_canonical_u32(x),
+        SobolScramble::DigitalShift => to_unit(x ^ (word >> 32) as u32, || word),
+        SobolScramble::Owen => to_unit(laine_karras_keyed(reversed, key).reverse_bits(), || {
+            owen_low_bits(x, word)
+        }),
     }
 }
 
@@ -462,6 +554,38 @@ impl<F: Float> PointSet<F> for Sobol {
             return Ok(self.randomize_with(both as u32, (both >> 32) as u32, word, key));
         }
         self.sample_f(index, dimension)
+    }
+    /// Exactly the coordinates of [`PointSet::sample_in_sequence`]; when they all lie in the
+    /// stepped dimensions `0..16`, the index is checked once and the scramble chosen once for
+    /// the whole point. Otherwise one coordinate at a time.
+    #[inline]
+    fn sample_point_in_sequence(
+        &self,
+        index: u64,
+        first_dimension: u32,
+        cursor: &mut SequenceCursor,
+        point: &mut [F],
+    ) -> Result<(), QmcError> {
+        let first = first_dimension as usize;
+        let slots = first
+            .checked_add(point.len())
+            .and_then(|end| cursor.slots.get_mut(first..end));
+        let Some(slots) = slots else {
+            return sample_point_one_at_a_time(self, index, first_dimension, cursor, point);
+        };
+        let index = checked_index(index)?;
+        match self.scramble {
+            SobolScramble::None => self.step_point(index, first, slots, point, |x, r, w, k| {
+                randomize_as(SobolScramble::None, x, r, w, k)
+            }),
+            SobolScramble::DigitalShift => {
+                self.step_point(index, first, slots, point, |x, r, w, k| {
+                    randomize_as(SobolScramble::DigitalShift, x, r, w, k)
+                })
+            }
+            SobolScramble::Owen => self.step_point_owen(index, first, slots, point),
+        }
+        Ok(())
     }
     #[inline]
     fn reseeded(&self, seed: u64) -> Self {
