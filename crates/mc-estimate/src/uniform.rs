@@ -26,7 +26,8 @@ impl<F: Float> CanonicalUniform<F> for [F; 2] {
 impl<F: Float> CanonicalUniform<F> for [F; 3] {
     #[inline]
     fn draw<S: UniformSource<F> + ?Sized>(source: &mut S) -> Self {
-        let [x, y] = source.next_2d();
-        [x, y, source.next_1d()]
+        let mut point = [F::ZERO; 3];
+        source.next_point(&mut point);
+        point
     }
 }
