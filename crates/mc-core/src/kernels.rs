@@ -449,7 +449,13 @@ fn exp_in_f64<const N: usize>(x: f64, coefficients: &[f64; N]) -> f64 {
 #[inline(always)]
 fn exp_m1_in_f64<const N: usize>(x: f64, coefficients: &[f64; N]) -> f64 {
     let (k, r, delta) = reduce_exponential(clamp_exponent_argument(x));
+    // For ln 2 / 2 < |x| < ln 2 (k = ±1), 2ᵏ·(eʳ − 1) + (2ᵏ − 1) cancels (up to 1.94 ulp in
+    // f64); there eˣ − 1 = 2e + e² with e = e^(x/2) − 1, and x/2 is inside the fitted range.
+    let halve = (k != 0) & (x.abs() < core::f64::consts::LN_2);
+    let r = if halve { 0.5 * x } else { r };
+    let delta = if halve { 0.0 } else { delta };
     let expm1_r = r + r * r * polynomial(r, coefficients) + delta;
+    let halved = 2.0 * expm1_r + expm1_r * expm1_r;
     // eˣ − 1 = 2ᵏ·(eʳ − 1) + (2ᵏ − 1): exact 2ᵏ − 1 while k ≤ 52; −1 below k = −60.
     let k_small = if k < -60 { -60 } else { k };
     let scale = power_of_two(if k_small > 52 { 0 } else { k_small });
@@ -457,6 +463,7 @@ fn exp_m1_in_f64<const N: usize>(x: f64, coefficients: &[f64; N]) -> f64 {
     let first = k >> 1;
     let large = (1.0 + expm1_r) * power_of_two(first) * power_of_two(k - first);
     let result = if k > 52 { large } else { small };
+    let result = if halve { halved } else { result };
     if x == 0.0 { x } else { result }
 }
 
