@@ -183,9 +183,10 @@ impl<F: Float, I: FnMut(&[F; D]) -> F, const D: usize> Estimator<F> for UniformB
         let mut point = self.lower;
         for index in first_index..first_index + count {
             source.start_sample(index);
+            source.next_point(&mut point);
             let bounds = self.lower.iter().zip(&self.upper).zip(&self.width);
             for (x, ((lower, upper), width)) in point.iter_mut().zip(bounds) {
-                *x = affine(*lower, *upper, *width, source.next_1d());
+                *x = affine(*lower, *upper, *width, *x);
             }
             into.push(self.volume * (self.integrand)(&point).into_f64());
         }
