@@ -9,8 +9,8 @@
 //! | [`sin_cos_turns`] `(sin 2πt, cos 2πt)` | `|t| ≤ 2⁴⁰` | ≤ 1.5 ulp | < 1 ulp |
 //! | [`sqrt`] `√x` | `x ≥ 0` | correctly rounded | correctly rounded |
 //!
-//! Measured worst cases in f64: ln_1p 0.88, ln 0.88, exp 0.95, exp_m1 1.94, sin and cos of 2πt
-//! 1.23 ulp (the cosine polynomial near |f| = 1/2, where the rounding of f² and of z·C(z) add
+//! Measured worst cases in f64: ln_1p 0.88, ln 0.88, exp 0.95, exp_m1 1.81, sin and cos of 2πt
+//! 1.25 ulp at normal results (1.47 at subnormal ones) (the cosine polynomial near |f| = 1/2, where the rounding of f² and of z·C(z) add
 //! up; the sine's leading product is exact). Because the argument 2πt is never rounded, the
 //! total error against sin(2πt) is still below that of libm's `sin(2π·t)`, whose argument alone
 //! carries up to half an ulp of 2πt.
@@ -450,7 +450,7 @@ fn exp_in_f64<const N: usize>(x: f64, coefficients: &[f64; N]) -> f64 {
 fn exp_m1_in_f64<const N: usize>(x: f64, coefficients: &[f64; N]) -> f64 {
     let (k, r, delta) = reduce_exponential(clamp_exponent_argument(x));
     // For ln 2 / 2 < |x| < ln 2 (k = ±1), 2ᵏ·(eʳ − 1) + (2ᵏ − 1) cancels (up to 1.94 ulp in
-    // f64); there eˣ − 1 = 2e + e² with e = e^(x/2) − 1, and x/2 is inside the fitted range.
+    // f64 before); there eˣ − 1 = 2e + e² with e = e^(x/2) − 1, and x/2 is inside the fitted range.
     let halve = (k != 0) & (x.abs() < core::f64::consts::LN_2);
     let r = if halve { 0.5 * x } else { r };
     let delta = if halve { 0.0 } else { delta };
