@@ -11,9 +11,9 @@
 //!
 //! Measured worst cases in f64: ln_1p 0.88, ln 0.88, exp 0.95, exp_m1 1.81, sin and cos of 2πt
 //! 1.25 ulp at normal results and 1.47 at subnormal ones (the cosine polynomial near |f| = 1/2,
-//! where the rounding of f² and of z·C(z) add up; the sine's leading product is exact). Because the argument 2πt is never rounded, the
-//! total error against sin(2πt) is still below that of libm's `sin(2π·t)`, whose argument alone
-//! carries up to half an ulp of 2πt.
+//! where the rounding of f² and of z·C(z) add up; the sine's leading product is exact). Because
+//! the argument 2πt is never rounded, the total error against sin(2πt) is still below that of
+//! libm's `sin(2π·t)`, whose argument alone carries up to half an ulp of 2πt.
 //!
 //! "ulp" is the spacing of `F` at the true result; the f64 bounds are measured on ≥ 10⁸
 //! inputs plus every edge and binade boundary against a double-double reference, the f32 bounds
