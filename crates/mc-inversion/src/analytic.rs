@@ -19,13 +19,6 @@ fn first_where<F: Float>(start: F, up: bool, positive: impl Fn(F) -> bool) -> Op
     None
 }
 
-/// 1/x when it is exact in `F` (x a power of two whose reciprocal is normal), else `None`.
-fn exact_reciprocal<F: Float>(x: F) -> Option<F> {
-    let inverse = F::ONE / x;
-    let is_power_of_two = x.into_f64().to_bits() & ((1u64 << 52) - 1) == 0;
-    (is_power_of_two && inverse.is_normal() && x.is_normal()).then_some(inverse)
-}
-
 fn check_finite_positive<F: Float>(name: &'static str, value: F) -> Result<f64, InversionError> {
     let v = value.into_f64();
     if v.is_finite() && v > 0.0 {
@@ -71,9 +64,6 @@ pub struct Exponential<F: Float> {
     rate: F,
     /// 1/λ in f64, for the f32 path.
     inverse_rate: f64,
-    /// 1/λ in `F` when it is exact (λ a power of two): then `x·(1/λ)` is `x/λ` bit for bit and
-    /// the f64 path multiplies instead of dividing.
-    exact_inverse_rate: Option<F>,
     max_sample: F,
 }
 
@@ -88,7 +78,6 @@ impl<F: Float> Exponential<F> {
         let candidate = Self {
             rate,
             inverse_rate: 1.0 / rate.into_f64(),
-            exact_inverse_rate: exact_reciprocal(rate),
             max_sample: F::ZERO,
         };
         let max_sample = candidate.sample(F::ONE_MINUS_EPSILON);
@@ -131,8 +120,6 @@ impl<F: Float> Sampler<F> for Exponential<F> {
     fn sample(&self, u: F) -> F {
         if F::MANTISSA_DIGITS <= 24 {
             F::from_f64(-kernels::ln_1p_wide(-u) * self.inverse_rate)
-        } else if let Some(inverse) = self.exact_inverse_rate {
-            -kernels::ln_1p(-u) * inverse
         } else {
             -kernels::ln_1p(-u) / self.rate
         }

@@ -43,11 +43,10 @@ fn f32_exponential_other_rates_add_at_most_the_division() {
     }
 }
 
-/// For λ a power of two the f64 sampler multiplies by 1/λ instead of dividing; that must be the
-/// same value bit for bit, and the same as the kernel divided by λ.
+/// The f64 sampler is the kernel's ln_1p divided by λ, bit for bit (no reciprocal shortcut).
 #[test]
-fn f64_power_of_two_rates_multiply_exactly() {
-    for rate in [1.0f64, 2.0, 0.25, 1024.0, 2f64.powi(-40)] {
+fn f64_sample_is_the_kernel_divided_by_the_rate() {
+    for rate in [1.0f64, 2.0, 0.25, 1024.0, 2f64.powi(-40), 3.7, 1e-3] {
         let exponential = Exponential::<f64>::new(rate).unwrap();
         for k in (0u64..1 << 20).step_by(STRIDE).chain([(1 << 20) - 1]) {
             let u = f64::from_canonical_u64(k << 44 | 0x0000_0abc_def1_2345);
