@@ -32,6 +32,7 @@ use mc_rng::Pcg32;
 
 use super::reference::{Format, Reference, Scaled, scale, ulp_error};
 use super::report::Report;
+use super::sweep::PatternRanges;
 
 const GROUP: &str = "kernel";
 /// The f32 stride of `--quick`, and the stride of the sampled (non-exhaustive) f32 ranges.
@@ -382,56 +383,22 @@ fn parallel<T: Default + Send>(
     total
 }
 
-/// Bit-pattern ranges visited in order, as in the 1D sweeps.
-struct Patterns {
-    ranges: Vec<(u32, u32, u32)>,
-}
-
-impl Patterns {
-    /// The full ranges, or in `--quick` each range's ends in full and every
-    /// `QUICK_STRIDE`-th pattern between.
-    fn new(ranges: &[(u32, u32, u32)], quick: bool) -> Self {
-        let mut out = Vec::new();
-        for &(start, end, stride) in ranges {
-            if !quick || end - start <= 2 * QUICK_EDGE * stride {
-                out.push((start, end, stride));
-            } else {
-                let head = start + QUICK_EDGE * stride;
-                let tail = end - QUICK_EDGE * stride;
-                out.push((start, head, stride));
-                out.push((head, tail, stride * QUICK_STRIDE));
-                out.push((tail, end, stride));
-            }
-        }
-        Self { ranges: out }
-    }
-
-    fn range_len(&(start, end, step): &(u32, u32, u32)) -> u64 {
-        u64::from(end - start).div_ceil(u64::from(step))
-    }
-
-    fn len(&self) -> u64 {
-        self.ranges.iter().map(Self::range_len).sum()
-    }
-
-    /// Calls `f(index, pattern)` for the visiting indices `from..to`.
-    fn visit(&self, from: u64, to: u64, mut f: impl FnMut(u64, u32)) {
-        let mut offset = 0u64;
-        for r in &self.ranges {
-            let len = Self::range_len(r);
-            let lo = from.max(offset);
-            let hi = to.min(offset + len);
-            if lo < hi {
-                let (start, _, step) = *r;
-                let mut bits = start + ((lo - offset) as u32) * step;
-                for index in lo..hi {
-                    f(index, bits);
-                    bits = bits.wrapping_add(step);
-                }
-            }
-            offset += len;
+/// The kernel's f32 ranges as visited: the full ranges, or in `--quick` each range's ends in
+/// full and every `QUICK_STRIDE`-th pattern between.
+fn visited_patterns(ranges: &[(u32, u32, u32)], quick: bool) -> PatternRanges {
+    let mut out = Vec::new();
+    for &(start, end, stride) in ranges {
+        if !quick || end - start <= 2 * QUICK_EDGE * stride {
+            out.push((start, end, stride));
+        } else {
+            let head = start + QUICK_EDGE * stride;
+            let tail = end - QUICK_EDGE * stride;
+            out.push((start, head, stride));
+            out.push((head, tail, stride * QUICK_STRIDE));
+            out.push((tail, end, stride));
         }
     }
+    PatternRanges(out)
 }
 
 fn zero_sign_ok(rule: ZeroSign, x: f64, y: f64) -> bool {
@@ -473,7 +440,7 @@ fn sweep_f32<const N: usize>(
     quick: bool,
     threads: usize,
 ) -> (Findings<N>, Flags, u64) {
-    let patterns = Patterns::new(&kernel.f32_ranges, quick);
+    let patterns = visited_patterns(&kernel.f32_ranges, quick);
     let found = parallel(
         patterns.len(),
         threads,
@@ -499,7 +466,7 @@ fn sweep_f32<const N: usize>(
     let mut saturation = Flags::default();
     for &(start, end, want) in &kernel.f32_saturation {
         let ranges = [(start, end, 1)];
-        let patterns = Patterns::new(&ranges, quick);
+        let patterns = visited_patterns(&ranges, quick);
         let flags = parallel(
             patterns.len(),
             threads,
@@ -1085,14 +1052,14 @@ mod tests {
 
     #[test]
     fn quick_patterns_keep_both_ends() {
-        let p = Patterns::new(&[(10, 100_000, 1)], true);
+        let p = visited_patterns(&[(10, 100_000, 1)], true);
         let mut seen = Vec::new();
         p.visit(0, p.len(), |_, b| seen.push(b));
         assert_eq!(seen.first(), Some(&10));
         assert_eq!(seen.last(), Some(&99_999));
         assert!(seen.windows(2).all(|w| w[0] < w[1]));
         assert_eq!(seen.len() as u64, p.len());
-        let full = Patterns::new(&[(0, 1000, 16)], false);
+        let full = visited_patterns(&[(0, 1000, 16)], false);
         assert_eq!(full.len(), 63);
     }
 

@@ -31,10 +31,45 @@ pub const END: u32 = 0x3f80_0000;
 pub const QUICK_STRIDE: u32 = 509;
 const EDGE: u32 = 1 << 16;
 
-/// Which bit patterns a sweep visits: ranges `(start, end, step)`, in increasing order.
+/// Bit-pattern ranges `(start, end, step)`, visited in order: the inputs of an exhaustive or
+/// strided f32 sweep. Shared by the 1D sweeps and the kernel sweeps.
+#[derive(Clone, Debug)]
+pub struct PatternRanges(pub Vec<(u32, u32, u32)>);
+
+impl PatternRanges {
+    fn range_len(&(start, end, step): &(u32, u32, u32)) -> u64 {
+        u64::from(end - start).div_ceil(u64::from(step))
+    }
+
+    /// The number of patterns visited.
+    pub fn len(&self) -> u64 {
+        self.0.iter().map(Self::range_len).sum()
+    }
+
+    /// Calls `f(index, pattern)` for the visiting indices `from..to`, in order.
+    pub fn visit(&self, from: u64, to: u64, mut f: impl FnMut(u64, u32)) {
+        let mut offset = 0u64;
+        for r in &self.0 {
+            let len = Self::range_len(r);
+            let lo = from.max(offset);
+            let hi = to.min(offset + len);
+            if lo < hi {
+                let (start, _, step) = *r;
+                let mut bits = start + ((lo - offset) as u32) * step;
+                for index in lo..hi {
+                    f(index, bits);
+                    bits = bits.wrapping_add(step);
+                }
+            }
+            offset += len;
+        }
+    }
+}
+
+/// Which bit patterns a sweep visits, in increasing order.
 #[derive(Clone, Debug)]
 pub struct Plan {
-    ranges: Vec<(u32, u32, u32)>,
+    ranges: PatternRanges,
     /// `sample_with_pdf` is compared with `(sample, pdf(sample))` at every input whose bit
     /// pattern is a multiple of this (it doubles the cost of an input).
     consistency_every: u32,
@@ -44,7 +79,7 @@ impl Plan {
     /// Every f32 in `[0, 1)`.
     pub fn full() -> Self {
         Self {
-            ranges: vec![(0, END, 1)],
+            ranges: PatternRanges(vec![(0, END, 1)]),
             consistency_every: 16,
         }
     }
@@ -52,41 +87,23 @@ impl Plan {
     /// The first and last 2¹⁶ values, and every `QUICK_STRIDE`-th between.
     pub fn quick() -> Self {
         Self {
-            ranges: vec![
+            ranges: PatternRanges(vec![
                 (0, EDGE, 1),
                 (EDGE, END - EDGE, QUICK_STRIDE),
                 (END - EDGE, END, 1),
-            ],
+            ]),
             consistency_every: 1,
         }
     }
 
-    fn range_len(&(start, end, step): &(u32, u32, u32)) -> u64 {
-        u64::from(end - start).div_ceil(u64::from(step))
-    }
-
     /// The number of values visited.
     pub fn len(&self) -> u64 {
-        self.ranges.iter().map(Self::range_len).sum()
+        self.ranges.len()
     }
 
     /// Calls `f` on the patterns with visiting index in `from..to`, in order.
     fn visit(&self, from: u64, to: u64, mut f: impl FnMut(u32)) {
-        let mut offset = 0u64;
-        for r in &self.ranges {
-            let len = Self::range_len(r);
-            let lo = from.max(offset);
-            let hi = to.min(offset + len);
-            if lo < hi {
-                let (start, _, step) = *r;
-                let mut bits = start + ((lo - offset) as u32) * step;
-                for _ in lo..hi {
-                    f(bits);
-                    bits = bits.wrapping_add(step);
-                }
-            }
-            offset += len;
-        }
+        self.ranges.visit(from, to, |_, bits| f(bits));
     }
 }
 
