@@ -291,26 +291,27 @@ fn polynomial<const N: usize>(z: f64, coefficients: &[f64; N]) -> f64 {
     sum
 }
 
-/// `(k, m)` with `y = 2ᵏ·m`, `m ∈ [√½, √2)`, for a finite normal `y > 0`; `k` as an exact f64.
+/// `(k, m, field)` with `y = 2ᵏ·m`, `m ∈ [√½, √2)`, for a finite normal `y > 0`; `k` as an
+/// exact f64, and `field = k + 1023`, the biased exponent of 2ᵏ.
 #[inline(always)]
-fn split_exponent(y: f64) -> (f64, f64) {
+fn split_exponent(y: f64) -> (f64, f64, u64) {
     let bits = y.to_bits();
     let exponent_field = bits.wrapping_add(SQRT_HALF_OFFSET) >> 52;
     let m = f64::from_bits(bits.wrapping_sub(exponent_field.wrapping_sub(1023) << 52));
     // k as f64, exactly: 2⁵² + field, minus 2⁵² + 1023.
     let k = f64::from_bits(0x4330_0000_0000_0000 | exponent_field) - 4_503_599_627_371_519.0;
-    (k, m)
+    (k, m, exponent_field)
 }
 
-/// `ln(2ʲ·y)` to 2⁻³⁵ relative, for results rounded to f32: `(k + j)·ln 2 + s·(2 + z·T(z))`
+/// `ln y` to 2⁻³⁵ relative, for results rounded to f32: `k·ln 2 + s·(2 + z·T(z))`
 /// without the split constants and the f² correction of the f64 form, which only f64 needs.
 #[inline(always)]
-fn log_for_f32(y: f64, exponent_adjustment: f64) -> f64 {
-    let (k, m) = split_exponent(y);
+fn log_for_f32(y: f64) -> f64 {
+    let (k, m, _) = split_exponent(y);
     let f = m - 1.0;
     let s = f / (2.0 + f);
     let z = s * s;
-    (k + exponent_adjustment) * core::f64::consts::LN_2 + s * (2.0 + z * polynomial(z, &LOG_F32))
+    k * core::f64::consts::LN_2 + s * (2.0 + z * polynomial(z, &LOG_F32))
 }
 
 /// `ln(2ʲ·(y + c))` for a finite normal `y > 0`, an exponent adjustment `j` and, when
@@ -318,21 +319,14 @@ fn log_for_f32(y: f64, exponent_adjustment: f64) -> f64 {
 /// The reciprocal in `c/y` needs only a few bits, so it is two Newton steps from `2 − m`
 /// (relative error below 10⁻³) rather than a division.
 #[inline(always)]
-fn log_of_normal<const N: usize, const CORRECTED: bool>(
-    y: f64,
-    c: f64,
-    exponent_adjustment: f64,
-    coefficients: &[f64; N],
-) -> f64 {
-    let bits = y.to_bits();
-    let exponent_field = bits.wrapping_add(SQRT_HALF_OFFSET) >> 52;
-    let (k, m) = split_exponent(y);
+fn log_of_normal<const CORRECTED: bool>(y: f64, c: f64, exponent_adjustment: f64) -> f64 {
+    let (k, m, exponent_field) = split_exponent(y);
     let k = k + exponent_adjustment;
     let f = m - 1.0;
     let s = f / (2.0 + f);
     let z = s * s;
     let half_f_squared = 0.5 * f * f;
-    let tail = s * (half_f_squared + z * polynomial(z, coefficients));
+    let tail = s * (half_f_squared + z * polynomial(z, &LOG_F64));
     let correction = if CORRECTED {
         let mut reciprocal = 2.0 - m;
         reciprocal *= 2.0 - m * reciprocal;
@@ -350,14 +344,14 @@ fn log_of_normal<const N: usize, const CORRECTED: bool>(
 // separate non-short-circuit steps: that is what lets a loop over the kernels vectorize.
 
 #[inline(always)]
-fn ln_1p_in_f64<const N: usize, const CORRECTED: bool>(x: f64, coefficients: &[f64; N]) -> f64 {
+fn ln_1p_in_f64(x: f64) -> f64 {
     let y = 1.0 + x;
     // The exact rounding error of 1 + x (Fast2Sum, larger operand first).
     let x_is_larger = x.abs() > 1.0;
     let larger = if x_is_larger { x } else { 1.0 };
     let smaller = if x_is_larger { 1.0 } else { x };
     let c = smaller - (y - larger);
-    let log = log_of_normal::<N, CORRECTED>(y, c, 0.0, coefficients);
+    let log = log_of_normal::<true>(y, c, 0.0);
     let log = if x > -1.0 { log } else { f64::NAN };
     let log = if x == -1.0 { f64::NEG_INFINITY } else { log };
     if (x == 0.0) | (x == f64::INFINITY) {
@@ -373,7 +367,7 @@ fn ln_1p_in_f64<const N: usize, const CORRECTED: bool>(x: f64, coefficients: &[f
 #[inline(always)]
 pub fn ln_1p_wide_f32(x: f32) -> f64 {
     let x = f64::from(x);
-    let log = log_for_f32(1.0 + x, 0.0);
+    let log = log_for_f32(1.0 + x);
     let log = if x > -1.0 { log } else { f64::NAN };
     let log = if x == -1.0 { f64::NEG_INFINITY } else { log };
     let log = if x == f64::INFINITY { x } else { log };
@@ -389,14 +383,14 @@ pub fn ln_1p_wide_f32(x: f32) -> f64 {
 fn ln_wide_f32(x: f32) -> f64 {
     let x = f64::from(x);
     // f32 subnormals are normal in f64.
-    let log = log_for_f32(x, 0.0);
+    let log = log_for_f32(x);
     let log = if x > 0.0 { log } else { f64::NAN };
     let log = if x == 0.0 { f64::NEG_INFINITY } else { log };
     if x == f64::INFINITY { x } else { log }
 }
 
 #[inline(always)]
-fn ln_in_f64<const N: usize>(x: f64, coefficients: &[f64; N]) -> f64 {
+fn ln_in_f64(x: f64) -> f64 {
     // Subnormals: scale by 2⁵⁴ and take 54·ln 2 off.
     let subnormal = x < f64::MIN_POSITIVE;
     let y = if subnormal {
@@ -405,7 +399,7 @@ fn ln_in_f64<const N: usize>(x: f64, coefficients: &[f64; N]) -> f64 {
         x
     };
     let adjustment = if subnormal { -54.0 } else { 0.0 };
-    let log = log_of_normal::<N, false>(y, 0.0, adjustment, coefficients);
+    let log = log_of_normal::<false>(y, 0.0, adjustment);
     let log = if x > 0.0 { log } else { f64::NAN };
     let log = if x == 0.0 { f64::NEG_INFINITY } else { log };
     if x == f64::INFINITY { x } else { log }
@@ -510,7 +504,7 @@ fn sin_cos_turns_in_f64<const N: usize, const M: usize, const PRECISE: bool>(
 /// ln(1 + x) in f64; see the [module table](self) for the bound.
 #[inline]
 pub fn ln_1p_f64(x: f64) -> f64 {
-    ln_1p_in_f64::<7, true>(x, &LOG_F64)
+    ln_1p_in_f64(x)
 }
 /// ln(1 + x) in f32, computed in f64 and rounded once.
 #[inline]
@@ -520,7 +514,7 @@ pub fn ln_1p_f32(x: f32) -> f32 {
 /// ln x in f64.
 #[inline]
 pub fn ln_f64(x: f64) -> f64 {
-    ln_in_f64(x, &LOG_F64)
+    ln_in_f64(x)
 }
 /// ln x in f32, computed in f64 and rounded once.
 #[inline]
