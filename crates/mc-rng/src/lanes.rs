@@ -190,18 +190,17 @@ impl<const N: usize> Pcg32Lanes<N> {
         }
     }
 
-    /// Splits `out` into the draws before lane 0 comes round again, whole rounds, and a tail.
+    /// The number of draws in `out` before lane 0 comes round again (the rest is whole rounds
+    /// and a tail).
     #[inline(always)]
-    fn split_rounds<T>(&self, out: &mut [T]) -> (usize, usize) {
-        let lead = ((N - self.next_lane % N) % N).min(out.len());
-        let rounds = (out.len() - lead) / N;
-        (lead, rounds)
+    fn lead_length<T>(&self, out: &[T]) -> usize {
+        ((N - self.next_lane % N) % N).min(out.len())
     }
 
     /// The fill loop for one output per draw, converted by `convert`.
     #[inline(always)]
     fn fill_narrow<T>(&mut self, out: &mut [T], convert: impl Fn(u32) -> T) {
-        let (lead, _) = self.split_rounds(out);
+        let lead = self.lead_length(out);
         let (head, body) = out.split_at_mut(lead);
         for x in head {
             *x = convert(self.next_u32());
@@ -226,7 +225,7 @@ impl<const N: usize> Pcg32Lanes<N> {
     /// The fill loop for two outputs per draw, converted by `convert`.
     #[inline(always)]
     fn fill_wide<T>(&mut self, out: &mut [T], convert: impl Fn(u64) -> T) {
-        let (lead, _) = self.split_rounds(out);
+        let lead = self.lead_length(out);
         let (head, body) = out.split_at_mut(lead);
         for x in head {
             *x = convert(self.next_u64());
