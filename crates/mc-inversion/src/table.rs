@@ -234,17 +234,47 @@ impl Grid {
         }
     }
 
-    /// The point at fraction `t ∈ [0, 1]` of bin `i`, clamped into the domain.
+    /// The left edge of bin `i ∈ 0..=n`, measured from the nearer end of the domain:
+    /// `min + i·h` in the lower half, `max − (n − i)·h` in the upper half. Measuring from
+    /// `min` alone would put every edge within `ulp(|min|)` only, many ulps of `x` when
+    /// `|x| ≪ |min|` (on `[−67, −1.2]`, points near −5 came out 8 ulps off).
+    #[inline]
+    pub(crate) fn edge(&self, i: usize) -> f64 {
+        if 2 * i <= self.n {
+            self.min + i as f64 * self.bin_width
+        } else {
+            self.max - (self.n - i) as f64 * self.bin_width
+        }
+    }
+
+    /// Whether bin `i` is measured from its right edge: its centre lies past the middle.
+    #[inline]
+    fn from_right(&self, i: usize) -> bool {
+        2 * i + 1 > self.n
+    }
+
+    /// The point at fraction `t ∈ [0, 1]` of bin `i`, clamped into the domain: `edge(i) + t·h`
+    /// in the lower half, `edge(i + 1) − (1 − t)·h` in the upper half, so that `t = 0` in the
+    /// first bin is `min` and `t = 1` in the last is `max`, exactly.
     #[inline]
     pub(crate) fn point(&self, i: usize, t: f64) -> f64 {
-        let x = self.min + (i as f64 + t) * self.bin_width;
+        let x = if self.from_right(i) {
+            self.edge(i + 1) - (1.0 - t) * self.bin_width
+        } else {
+            self.edge(i) + t * self.bin_width
+        };
         crate::math::clamp(x, self.min, self.max)
     }
 
-    /// The fraction of bin `i` at which `x` lies, clamped into `[0, 1]`.
+    /// The fraction of bin `i` at which `x` lies, clamped into `[0, 1]`: the inverse of
+    /// [`Grid::point`] up to the rounding of `x`.
     #[inline]
     pub(crate) fn fraction(&self, i: usize, x: f64) -> f64 {
-        let t = (x - self.min) * self.scale - i as f64;
+        let t = if self.from_right(i) {
+            1.0 - (self.edge(i + 1) - x) * self.scale
+        } else {
+            (x - self.edge(i)) * self.scale
+        };
         crate::math::clamp(t, 0.0, 1.0)
     }
 

@@ -335,3 +335,24 @@ fn increasing_linear_densities_are_monotone_between_adjacent_f64_inputs() {
         }
     }
 }
+
+/// Found by `piecewise_properties`: on `[−67.4, −1.19]`, samples near −5 were measured from
+/// `min` and came out 8 ulps (f64) from the table's exact inverse; now every bin edge is
+/// measured from the nearer end of the domain, and the round trip is exact here.
+#[test]
+fn tables_far_from_zero_invert_to_the_last_ulp() {
+    let mut values = [0.0f64; 17];
+    values[15] = 86.4820856851676;
+    let (min, width) = (-67.40120399413692, 66.21527499024768);
+    let u = 5.821213368766616e-1;
+    let constant =
+        mc_inversion::PiecewiseConstant1D::<f64>::new(&values, min, min + width).unwrap();
+    let linear = PiecewiseLinear1D::<f64>::new(&values, min, min + width).unwrap();
+    let samplers: [&dyn ContinuousSampler<f64>; 2] = [&constant, &linear];
+    for s in samplers {
+        let (err, ulps) = common::roundtrip_error(s, u);
+        assert!(ulps <= 1 && err <= 1.0, "round trip {err} ε, {ulps} ulps");
+        // The ends of the domain stay exact.
+        assert_eq!((s.cdf(min), s.cdf(min + width)), (0.0, 1.0));
+    }
+}
