@@ -249,7 +249,7 @@ impl Grid {
 
     /// Whether bin `i` is measured from its right edge: its centre lies past the middle.
     #[inline]
-    fn from_right(&self, i: usize) -> bool {
+    fn measured_from_right(&self, i: usize) -> bool {
         2 * i + 1 > self.n
     }
 
@@ -258,7 +258,7 @@ impl Grid {
     /// first bin is `min` and `t = 1` in the last is `max`, exactly.
     #[inline]
     pub(crate) fn point(&self, i: usize, t: f64) -> f64 {
-        let x = if self.from_right(i) {
+        let x = if self.measured_from_right(i) {
             self.edge(i + 1) - (1.0 - t) * self.bin_width
         } else {
             self.edge(i) + t * self.bin_width
@@ -270,7 +270,7 @@ impl Grid {
     /// [`Grid::point`] up to the rounding of `x`.
     #[inline]
     pub(crate) fn fraction(&self, i: usize, x: f64) -> f64 {
-        let t = if self.from_right(i) {
+        let t = if self.measured_from_right(i) {
             1.0 - (self.edge(i + 1) - x) * self.scale
         } else {
             (x - self.edge(i)) * self.scale
