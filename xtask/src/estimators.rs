@@ -22,7 +22,7 @@ use mc_qmc::{Sequence, Sobol, SobolScramble};
 use mc_rng::Pcg32;
 use statrs::function::erf::erfc;
 
-use crate::validate::{Histogram, Row};
+use mc_validate::suite::{Histogram, Row};
 
 /// P(Z > z) for a standard normal Z.
 fn upper_tail(z: f64) -> f64 {

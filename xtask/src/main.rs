@@ -18,16 +18,11 @@
 //!   missing (the table says which).
 
 mod bench;
-mod erased;
 mod estimators;
-mod plot;
 mod registry;
-mod rng;
 mod sample;
-mod stats;
 mod stress;
 mod suite;
-mod validate;
 
 use std::time::Instant;
 
@@ -97,7 +92,7 @@ fn run_validate(o: &ValidateOptions) -> i32 {
                 cases.extend(suite::broken::<$f>(sizes));
             }
             cases.retain(|c| keep(&c.name));
-            jobs.extend(validate::jobs(cases, o.seed));
+            jobs.extend(mc_validate::suite::jobs(cases, o.seed));
         }};
     }
     add!(f32);
@@ -105,21 +100,21 @@ fn run_validate(o: &ValidateOptions) -> i32 {
     let threads = std::thread::available_parallelism()
         .map(|n| n.get())
         .unwrap_or(1);
-    let mut rows = validate::run_jobs(jobs, threads);
+    let mut rows = mc_validate::suite::run_jobs(jobs, threads);
     rows.extend(estimators::rows::<f32>(o.quick, o.seed, &keep));
     rows.extend(estimators::rows::<f64>(o.quick, o.seed, &keep));
     if rows.is_empty() {
         eprintln!("error: no case matches the filter");
         return 2;
     }
-    validate::decide(&mut rows);
-    print!("{}", validate::table(&rows));
+    mc_validate::suite::decide(&mut rows);
+    print!("{}", mc_validate::report::table(&rows));
     let real = rows.iter().filter(|r| !r.mutant).count();
-    let failures: Vec<&validate::Row> = rows.iter().filter(|r| r.failed).collect();
+    let failures: Vec<&mc_validate::suite::Row> = rows.iter().filter(|r| r.failed).collect();
     for row in &failures {
         match (
-            validate::write_csv(row, &o.out),
-            plot::write_svg(row, &o.out),
+            mc_validate::report::write_csv(row, &o.out),
+            mc_validate::plot::write_svg(row, &o.out),
         ) {
             (Ok(c), Ok(s)) => println!("failure artefacts: {} {}", c.display(), s.display()),
             (c, s) => eprintln!(
@@ -133,9 +128,9 @@ fn run_validate(o: &ValidateOptions) -> i32 {
         "{} rows ({} tests under Holm's correction at α = {}: first threshold α/m = {:.2e}, Šidák level {:.2e}; {} mutant rows, rejected below α/m), {} failed, seed {}, {:.1} s",
         rows.len(),
         real,
-        validate::ALPHA,
-        validate::ALPHA / real.max(1) as f64,
-        stats::multi::sidak_level(validate::ALPHA, real),
+        mc_validate::suite::ALPHA,
+        mc_validate::suite::ALPHA / real.max(1) as f64,
+        mc_validate::stats::multi::sidak_level(mc_validate::suite::ALPHA, real),
         rows.len() - real,
         failures.len(),
         o.seed,

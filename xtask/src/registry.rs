@@ -1,12 +1,12 @@
 //! Every sampler of the workspace by its command-line name, with its parameters: what
 //! `cargo xtask sample` exposes and what the validation suite builds its cases from.
 
-use crate::erased::{DynSampler, Point};
 use mc_core::{Float, Sampler};
 use mc_inversion::{
     AliasTable, ContinuousSampler, Exponential, Linear, PiecewiseConstant1D, PiecewiseConstant2D,
     PiecewiseLinear1D, Tent, TruncatedExponential,
 };
+use mc_validate::erased::{DynSampler, Point};
 use std::collections::BTreeMap;
 use std::fmt::{Debug, Display};
 use std::str::FromStr;

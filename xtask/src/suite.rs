@@ -1,11 +1,12 @@
 //! The validation suite: every sampler of the workspace with its tests, the mutants that must be
 //! rejected, and (behind `--include-broken`) a deliberately broken sampler.
 
-use crate::erased::{DynSampler, Point};
 use crate::registry::{CliFloat, Params, build, build_seeded};
-use crate::validate::{Case, Check, Layout};
 use mc_core::{Sampler, Vector3};
 use mc_inversion::ContinuousSampler;
+use mc_validate::Domain;
+use mc_validate::erased::{DynSampler, Point};
+use mc_validate::suite::{Case, Check};
 use statrs::distribution::ContinuousCDF;
 use std::sync::Arc;
 
@@ -285,7 +286,7 @@ pub fn samplers<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
         ],
     );
     c.checks.push((
-        Check::Grid(Layout::Rect {
+        Check::Grid(Domain::Rect {
             x: (0.0, 1.0),
             y: (0.0, 1.0),
             nx: 16,
@@ -297,9 +298,9 @@ pub fn samplers<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
 
     // Directions and disks: χ² on equal-area grids.
     for (name, layout) in [
-        ("uniform-hemisphere", Layout::hemisphere(16, 32)),
-        ("cosine-hemisphere", Layout::hemisphere(16, 32)),
-        ("uniform-sphere", Layout::sphere(32, 32)),
+        ("uniform-hemisphere", Domain::hemisphere(16, 32)),
+        ("cosine-hemisphere", Domain::hemisphere(16, 32)),
+        ("uniform-sphere", Domain::sphere(32, 32)),
     ] {
         let (mut c, _) = case::<F>(name, &[]);
         c.checks.push((Check::Grid(layout), s.chi2));
@@ -313,7 +314,7 @@ pub fn samplers<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
         let cm: f64 = cos_max.parse::<F>().map(|c| c.into_f64()).unwrap_or(0.0);
         let (mut c, _) = case::<F>("cone", &[("cos-max", cos_max)]);
         c.checks
-            .push((Check::Grid(Layout::cone(cm, bands, 32)), s.chi2));
+            .push((Check::Grid(Domain::cone(cm, bands, 32)), s.chi2));
         out.push(c);
     }
     for exponent in ["1", "5", "200"] {
@@ -324,12 +325,12 @@ pub fn samplers<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
             let mut edges: Vec<f64> = (0..=14).map(|i| 1.0 - 0.2 * 0.6f64.powi(i)).collect();
             edges.push(1.0);
             z_edges.extend(edges.into_iter().filter(|&z| z > 0.0));
-            Layout::Sphere {
+            Domain::Sphere {
                 z_edges,
                 phi_bins: 16,
             }
         } else {
-            Layout::hemisphere(16, 32)
+            Domain::hemisphere(16, 32)
         };
         c.checks.push((Check::Grid(layout), s.chi2));
         out.push(c);
@@ -393,7 +394,7 @@ pub fn samplers<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
                 },
             );
             let check = if two_d {
-                Check::Grid(Layout::Rect {
+                Check::Grid(Domain::Rect {
                     x: (0.0, 1.0),
                     y: (0.0, 1.0),
                     nx: 8,
@@ -430,7 +431,7 @@ pub fn samplers<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
     for name in ["concentric-disk", "polar-disk"] {
         let (mut c, _) = case::<F>(name, &[]);
         c.checks.push((
-            Check::Grid(Layout::Disk {
+            Check::Grid(Domain::Disk {
                 r2_bins: 16,
                 phi_bins: 32,
             }),
@@ -501,7 +502,7 @@ pub fn mutants<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
                 _ => F::ZERO,
             },
         ),
-        Check::Grid(Layout::hemisphere(8, 8)),
+        Check::Grid(Domain::hemisphere(8, 8)),
         s.mutant_chi2,
     ));
 
@@ -541,7 +542,7 @@ pub fn broken<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
                 _ => F::ZERO,
             },
         ),
-        checks: vec![(Check::Grid(Layout::hemisphere(8, 16)), s.chi2 / 10)],
+        checks: vec![(Check::Grid(Domain::hemisphere(8, 16)), s.chi2 / 10)],
         second_level: Vec::new(),
         mutant: false,
     }]

@@ -1,4 +1,5 @@
-//! Samplers erased behind one shape, so that `validate` and `sample` can hold any of them.
+//! Samplers erased behind one shape, so that one harness (and `cargo xtask sample`) can hold any
+//! of them: [`Point`] for what they draw, [`ErasedSampler`] for the map and its pdf.
 
 use mc_core::{Float, Sampler, Vector2, Vector3};
 
@@ -17,6 +18,16 @@ pub enum Point<F> {
     Many(Vec<F>),
 }
 
+/// A sampler seen through canonical uniforms given as a slice and points as [`Point`]s.
+pub trait ErasedSampler<F: Float> {
+    /// Number of canonical uniforms per sample.
+    fn uniforms(&self) -> usize;
+    /// Maps `u` (of length [`ErasedSampler::uniforms`]) to a sample.
+    fn sample(&self, u: &[F]) -> Point<F>;
+    /// The sampler's own pdf (or pmf) at `x`; 0 for a point of the wrong shape.
+    fn pdf(&self, x: Point<F>) -> F;
+}
+
 type SampleFn<F> = Box<dyn Fn(&[F]) -> Point<F> + Send + Sync>;
 type PdfFn<F> = Box<dyn Fn(Point<F>) -> F + Send + Sync>;
 
@@ -26,6 +37,18 @@ pub struct DynSampler<F> {
     pub uniforms: usize,
     sample: SampleFn<F>,
     pdf: PdfFn<F>,
+}
+
+impl<F: Float> ErasedSampler<F> for DynSampler<F> {
+    fn uniforms(&self) -> usize {
+        self.uniforms
+    }
+    fn sample(&self, u: &[F]) -> Point<F> {
+        (self.sample)(u)
+    }
+    fn pdf(&self, x: Point<F>) -> F {
+        (self.pdf)(x)
+    }
 }
 
 impl<F: Float> DynSampler<F> {

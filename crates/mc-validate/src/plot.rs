@@ -1,6 +1,7 @@
 //! The SVG of a failed row: observed and expected counts per cell, and their signed difference.
 
-use crate::validate::{Row, slug};
+use crate::report::slug;
+use crate::suite::Row;
 use plotters::prelude::*;
 
 /// Writes `<dir>/<slug>.svg`.
