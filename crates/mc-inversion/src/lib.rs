@@ -7,6 +7,8 @@
 //! | [`TruncatedExponential`] (rate λ ≥ 0, max) | `[0, max]` | length | no |
 //! | [`Linear`] (a, b) | `[0, 1]` | length | no |
 //! | [`Tent`] (radius) | `[−r, r]` | length | no |
+//! | [`Normal`] (μ, σ), [`StandardNormal`] | `ℝ` | length | no |
+//! | [`LogNormal`] (μ, σ) | `(0, ∞)` | length | no |
 //! | [`PiecewiseConstant1D`] | `[min, max]` | length | yes |
 //! | [`PiecewiseLinear1D`] | `[min, max]` | length | yes |
 //! | [`PiecewiseConstant2D`] | rectangle | area | yes |
@@ -94,6 +96,7 @@ extern crate std;
 mod analytic;
 mod error;
 mod math;
+mod normal;
 
 #[cfg(feature = "alloc")]
 mod alias;
@@ -109,6 +112,7 @@ pub mod distr;
 
 pub use analytic::{Exponential, Linear, Tent, TruncatedExponential};
 pub use error::InversionError;
+pub use normal::{LogNormal, Normal, StandardNormal};
 
 #[cfg(feature = "alloc")]
 pub use alias::AliasTable;
