@@ -1,0 +1,82 @@
+//! Scattering lobes: the directions a renderer samples at a surface or in a medium, each with
+//! its density and its inverse.
+//!
+//! Every sampler implements [`mc_core::Sampler`] (re-exported as [`Sampler`]) with
+//! `Uniform = [F; 2]` (a canonical uniform in `[0, 1)²`) and `Point = F::Vec3`, a unit direction
+//! in the local shading frame (+z the normal, or the lobe's axis), generic over f32 and f64:
+//!
+//! | lobe | type | domain | density (measure) |
+//! |---|---|---|---|
+//! | GGX visible normals | [`GgxVisibleNormals`] (from [`Ggx::visible_normals`]) | m.z > 0, ωo·m > 0 | G1(ωo) max(0, ωo·m) D(m)/cos θo (solid angle of m) |
+//! | Beckmann visible normals | [`BeckmannVisibleNormals`] (from [`Beckmann::visible_normals`]) | m.z > 0, ωo·m > 0 | G1(ωo) max(0, ωo·m) D(m)/cos θo (solid angle of m) |
+//! | microfacet reflection | [`MicrofacetReflection`] (from [`Ggx::reflection`], [`Beckmann::reflection`]) | the sphere | D_ωo(m)/(4 \|ωo·m\|), m the half vector (solid angle of ωi) |
+//! | Henyey–Greenstein | [`HenyeyGreenstein`] | the sphere | (1 − g²)/(4π (1 + g² − 2g cos θ)^{3/2}) (solid angle) |
+//! | von Mises–Fisher | [`VonMisesFisher`] | the sphere | κ/(2π(1 − e^{−2κ})) e^{κ(cos θ − 1)} (solid angle) |
+//!
+//! The distributions themselves ([`Ggx`], [`Beckmann`]) give D(m), Smith's Λ(ω) and G1(ω);
+//! [`reflect`] mirrors a direction about a normal. Parameters are checked by `new(..)`, which
+//! returns a [`ScatterError`] naming the valid range and the offending value:
+//! roughness α ∈ [[`MIN_ALPHA`], [`MAX_ALPHA`]], asymmetry g ∈ (−1, 1), concentration
+//! κ ∈ [0, [`MAX_KAPPA`]], incident directions unit (within [`UNIT_LENGTH_TOLERANCE`]) with z ≥ 0.
+//!
+//! Precision: no formula here subtracts nearly equal numbers. Directions are built from
+//! 1 − cos θ (sin θ = √(d(2 − d))), Smith's functions and the visible-normal densities are
+//! written without tangents or 1 − cos, so grazing incidence (cos θo = 10⁻⁸, or 0) gives finite
+//! values; Henyey–Greenstein is exact up to |g| = 1 − 10⁻⁶ and beyond; von Mises–Fisher works
+//! from κ = 0 (the uniform sphere) to 10¹⁰ without overflow.
+//!
+//! ```
+//! use mc_scatter::{Ggx, HenyeyGreenstein, Sampler, VonMisesFisher};
+//! use mc_core::glam::DVec3;
+//!
+//! // A rough conductor lit at 60°: sample a reflected direction and its density.
+//! let wo = DVec3::new(0.75f64.sqrt(), 0.0, 0.5);
+//! let lobe = Ggx::<f64>::isotropic(0.2)?.reflection(wo)?;
+//! let (wi, pdf) = lobe.sample_with_pdf([0.4, 0.1]);
+//! assert!((wi.length() - 1.0).abs() <= 1e-12 && pdf > 0.0);
+//! assert!((lobe.pdf(wi) - pdf).abs() <= 1e-10 * pdf);
+//!
+//! // A forward-scattering medium and a sharp spherical lobe.
+//! let phase = HenyeyGreenstein::<f32>::new(0.9)?;
+//! let w = phase.sample([0.5, 0.5]);
+//! assert!(w.z > 0.9 && phase.pdf(w) > 1.0);
+//! let lobe = VonMisesFisher::<f64>::new(1e6)?;
+//! assert!(lobe.sample([0.999, 0.3]).z > 0.9999);
+//! # Ok::<(), mc_scatter::ScatterError>(())
+//! ```
+#![no_std]
+#![forbid(unsafe_code)]
+
+#[cfg(feature = "alloc")]
+extern crate alloc;
+#[cfg(feature = "std")]
+extern crate std;
+
+mod beckmann;
+mod direction;
+mod error;
+mod ggx;
+mod henyey_greenstein;
+mod microfacet;
+mod special;
+mod von_mises_fisher;
+
+pub use beckmann::{Beckmann, BeckmannVisibleNormals};
+pub use error::ScatterError;
+pub use ggx::{Ggx, GgxVisibleNormals};
+pub use henyey_greenstein::HenyeyGreenstein;
+pub use mc_core::Sampler;
+pub use microfacet::{MicrofacetReflection, VisibleNormals, reflect};
+pub use von_mises_fisher::VonMisesFisher;
+
+/// The smallest microfacet roughness α accepted, 10⁻⁸ (in f32 too: 1/(π α²) and the
+/// intermediate (m.x/α)² stay finite).
+pub const MIN_ALPHA: f64 = 1e-8;
+/// The largest microfacet roughness α accepted, 10⁴.
+pub const MAX_ALPHA: f64 = 1e4;
+/// The largest von Mises–Fisher concentration κ accepted, 10¹⁰ (in f32 the sampled
+/// 1 − cos θ, down to 10⁻¹⁰·ln 2, and x² + y² stay normal).
+pub const MAX_KAPPA: f64 = 1e10;
+/// How far an incident direction's squared length may be from 1: |‖ωo‖² − 1| ≤ 10⁻⁴. The
+/// direction is used as given, not renormalized.
+pub const UNIT_LENGTH_TOLERANCE: f64 = 1e-4;
