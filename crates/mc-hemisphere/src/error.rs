@@ -34,6 +34,46 @@ pub enum WarpError {
         /// The value given.
         exponent: f64,
     },
+    /// A vertex, corner or edge vector had a NaN or infinite coordinate. Valid: finite.
+    NonFiniteVector {
+        /// Which input: the vertex index (0, 1, 2) of a triangle; for a rectangle 0 is the
+        /// corner, 1 the first edge and 2 the second.
+        index: usize,
+        /// The vector given.
+        vector: [f64; 3],
+    },
+    /// A spherical-triangle vertex or a rectangle edge was the zero vector (a vertex at the
+    /// shading point has no direction). Valid: a nonzero length.
+    ZeroVector {
+        /// Which input, numbered as in [`WarpError::NonFiniteVector`].
+        index: usize,
+    },
+    /// The triangle is degenerate in this precision: its vertices are collinear (or, for a
+    /// spherical triangle, coplanar with the shading point), so the area or solid angle is 0,
+    /// or it is so small that the density overflows. Valid: a measure whose reciprocal is a
+    /// finite positive number.
+    DegenerateTriangle {
+        /// The area (planar triangle) or solid angle in steradians (spherical triangle) as
+        /// computed.
+        measure: f64,
+    },
+    /// The rectangle's two edge vectors are not orthogonal. Valid: |cos| ≤ 16ε between them.
+    NonOrthogonalEdges {
+        /// The cosine of the angle between the edges.
+        cosine: f64,
+    },
+    /// The shading point lies on the plane of the rectangle (or so close that the distance
+    /// rounds to 0), where the rectangle has no solid angle. Valid: a nonzero distance.
+    PointOnPlane {
+        /// The signed distance from the shading point to the plane, as computed.
+        distance: f64,
+    },
+    /// The rectangle's solid angle is 0 in this precision, or so small that 1/Ω overflows.
+    /// Valid: a solid angle whose reciprocal is a finite positive number.
+    ZeroSolidAngle {
+        /// The solid angle as computed, in steradians.
+        solid_angle: f64,
+    },
 }
 
 impl fmt::Display for WarpError {
@@ -64,6 +104,33 @@ impl fmt::Display for WarpError {
             Self::InvalidExponent { exponent } => write!(
                 f,
                 "cosine-power exponent {exponent} is not a finite number >= 0"
+            ),
+            Self::NonFiniteVector { index, vector } => write!(
+                f,
+                "input vector {index} = {vector:?} has a non-finite coordinate; it must be finite"
+            ),
+            Self::ZeroVector { index } => write!(
+                f,
+                "input vector {index} is zero; it must have a nonzero length"
+            ),
+            Self::DegenerateTriangle { measure } => write!(
+                f,
+                "the triangle is degenerate (area or solid angle {measure:e}): its vertices are \
+                 collinear or its density 1/measure is not finite"
+            ),
+            Self::NonOrthogonalEdges { cosine } => write!(
+                f,
+                "the rectangle's edges are not orthogonal (cosine {cosine:e}); |cosine| must be \
+                 at most 16 epsilon"
+            ),
+            Self::PointOnPlane { distance } => write!(
+                f,
+                "the shading point is on the rectangle's plane (distance {distance:e}); it must \
+                 be off the plane"
+            ),
+            Self::ZeroSolidAngle { solid_angle } => write!(
+                f,
+                "the solid angle {solid_angle:e} sr is zero or too small for a finite density 1/solid_angle"
             ),
         }
     }

@@ -13,12 +13,19 @@
 //! | [`UniformSphere`] | the sphere | 1/(4π) (solid angle) |
 //! | [`UniformCone`] | cos θ ≥ cos θmax | 1/(2π(1 − cos θmax)) (solid angle) |
 //! | [`ConcentricDisk`], [`PolarDisk`] | the unit disk | 1/π (area) |
+//! | [`EqualAreaSphere`] | the sphere (Clarberg's map) | 1/(4π) (solid angle) |
+//! | [`LatLong`] | the sphere (equirectangular, any up axis) | 1/(2π² sin θ) (solid angle) |
+//! | [`SphericalTriangle`] | a triangle seen from a point | 1/Ω (solid angle) |
+//! | [`SphericalRectangle`] | a rectangle seen from a point | 1/Ω (solid angle) |
+//! | [`UniformTriangle`] | barycentrics `[b₀, b₁, b₂]` (Heitz's map) | 2 (area of (b₀, b₁)) |
+//! | [`TriangleSurface`] | a triangle in space | 1/area (area) |
 //!
 //! Directions are expressed in a local frame whose +z axis is the normal (or the cone's axis);
 //! [`Frame`] moves them to and from world space. The spherical helpers ([`cos_theta`],
 //! [`sin_theta`], [`phi`], [`spherical_direction`], [`one_minus_cos_theta`]) and the density
 //! conversions ([`solid_angle_to_area_pdf`], [`area_to_solid_angle_pdf`],
-//! [`disk_to_hemisphere_pdf`], [`hemisphere_to_disk_pdf`]) complete the set.
+//! [`disk_to_hemisphere_pdf`], [`hemisphere_to_disk_pdf`], [`uv_to_solid_angle_pdf`],
+//! [`solid_angle_to_uv_pdf`]) complete the set.
 //!
 //! Precision: every warp works from 1 − cos θ rather than cos θ where that matters, so the poles,
 //! tiny cones (a 0.27° sun) and sharp lobes (n = 10⁶) keep their relative precision; no warp forms
@@ -43,22 +50,32 @@ extern crate alloc;
 extern crate std;
 
 mod disk;
+mod equal_area;
 mod error;
 mod frame;
 mod hemisphere;
+mod lat_long;
 mod sphere;
 mod spherical;
+mod spherical_rectangle;
+mod spherical_triangle;
+mod triangle;
 
 pub use disk::{ConcentricDisk, PolarDisk};
+pub use equal_area::EqualAreaSphere;
 pub use error::WarpError;
 pub use frame::Frame;
 pub use hemisphere::{CosineHemisphere, CosinePowerLobe, UniformHemisphere};
+pub use lat_long::{LatLong, solid_angle_to_uv_pdf, uv_to_solid_angle_pdf};
 pub use mc_core::Sampler;
 pub use sphere::{UniformCone, UniformSphere};
 pub use spherical::{
     area_to_solid_angle_pdf, cos_theta, disk_to_hemisphere_pdf, hemisphere_to_disk_pdf,
     one_minus_cos_theta, phi, sin_theta, solid_angle_to_area_pdf, spherical_direction,
 };
+pub use spherical_rectangle::SphericalRectangle;
+pub use spherical_triangle::SphericalTriangle;
+pub use triangle::{TriangleSurface, UniformTriangle};
 
 use mc_core::Float;
 
@@ -123,6 +140,7 @@ macro_rules! inherent_forms {
 inherent_forms!(UniformHemisphere, Vector3, Vec3, "solid angle");
 inherent_forms!(CosineHemisphere, Vector3, Vec3, "solid angle");
 inherent_forms!(UniformSphere, Vector3, Vec3, "solid angle");
+inherent_forms!(EqualAreaSphere, Vector3, Vec3, "solid angle");
 inherent_forms!(ConcentricDisk, Vector2, Vec2, "area");
 inherent_forms!(PolarDisk, Vector2, Vec2, "area");
 

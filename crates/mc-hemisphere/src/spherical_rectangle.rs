@@ -1,0 +1,358 @@
+//! Uniform directions over the solid angle of a rectangle (Ureña, Fajardo and King 2013), and
+//! the inverse.
+
+use mc_core::{Float, Sampler, Vector3, kernels, safe_sqrt};
+
+use crate::clamp_uniform;
+use crate::error::WarpError;
+
+/// y_b/r_b − y_a/r_a with r = √(d² + y²) and y_b − y_a = `width` ≥ 0 given exactly: when y_a
+/// and y_b have the same sign the difference is d²·width·(y_a + y_b)/(r_a r_b (y_b r_a + y_a r_b)),
+/// which does not cancel; otherwise the two terms have opposite signs and are subtracted
+/// directly.
+#[inline]
+fn eta_difference<F: Float>(ya: F, yb: F, width: F, d: F) -> F {
+    let ra = kernels::sqrt(d * d + ya * ya);
+    let rb = kernels::sqrt(d * d + yb * yb);
+    if ya * yb > F::ZERO {
+        d * d * width * (ya + yb) / (ra * rb * (yb * ra + ya * rb))
+    } else {
+        yb / rb - ya / ra
+    }
+}
+
+/// 1 − y/√(d² + y²), as d²/(r(r + y)) where the subtraction would cancel (y > 0).
+#[inline]
+fn one_minus_eta<F: Float>(y: F, d: F) -> F {
+    let r = kernels::sqrt(d * d + y * y);
+    if y > F::ZERO {
+        d * d / (r * (r + y))
+    } else {
+        F::ONE - y / r
+    }
+}
+
+/// 1 + y/√(d² + y²), as d²/(r(r − y)) where the addition would cancel (y < 0).
+#[inline]
+fn one_plus_eta<F: Float>(y: F, d: F) -> F {
+    let r = kernels::sqrt(d * d + y * y);
+    if y < F::ZERO {
+        d * d / (r * (r - y))
+    } else {
+        F::ONE + y / r
+    }
+}
+
+/// The Van Oosterom–Strackee denominator |p||q||r| + (p·q)|r| + (p·r)|q| + (q·r)|p|.
+#[inline]
+fn vos_denominator<F: Float>(p: F::Vec3, q: F::Vec3, r: F::Vec3) -> F {
+    let (lp, lq, lr) = (p.length(), q.length(), r.length());
+    lp * lq * lr + p.dot(q) * lr + p.dot(r) * lq + q.dot(r) * lp
+}
+
+/// The solid angle of the axis-aligned rectangle [x₀, x₀ + wx] × [y₀, y₀ + wy] at height h,
+/// as two triangles by Van Oosterom–Strackee; each triple product is h·wx·wy exactly (the
+/// edges are axis-aligned), so tiny rectangles keep their relative precision.
+#[inline]
+fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
+    let (x1, y1) = (x0 + wx, y0 + wy);
+    let v00 = F::Vec3::new(x0, y0, h);
+    let v10 = F::Vec3::new(x1, y0, h);
+    let v11 = F::Vec3::new(x1, y1, h);
+    let v01 = F::Vec3::new(x0, y1, h);
+    let triple = h * wx * wy;
+    F::TWO
+        * (triple.atan2(vos_denominator(v00, v10, v11))
+            + triple.atan2(vos_denominator(v00, v11, v01)))
+}
+
+/// Uniform directions over the solid angle a rectangle subtends at the shading point (the
+/// origin), by the method of Ureña, Fajardo and King, "An Area-Preserving Parametrization for
+/// Spherical Rectangles" (2013), with the equations rewritten to stay exact for tiny
+/// rectangles.
+///
+/// The rectangle is the corner s plus [0, 1]·e_x + [0, 1]·e_y (all relative to the shading
+/// point). In its frame (x̂ = e_x/|e_x|, ŷ = e_y/|e_y|, ẑ = ±x̂ × ŷ with s·ẑ = h > 0) it is
+/// [x₀, x₁] × [y₀, y₁] at height h. The solid angle of [0, x] × [0, y] is asin(η(y)·σ(x)) with
+/// σ(x) = x/√(x² + h²), η(y) = y/√(y² + h²), so u₀ picks the x whose sub-rectangle [x₀, x] has
+/// solid angle u₀Ω by solving asin(η₁σ) − asin(η₀σ) = Θ := Θ₀ + u₀Ω in closed form,
+/// σ = sin Θ/√(N² + η₀² sin²Θ), N = (η₁ − η₀) + η₀(1 − cos Θ), x = hσ/√((1 − σ)(1 + σ));
+/// then u₁ picks y uniformly in η_d(y) = y/√(d² + y²), d = √(x² + h²) (Ureña's second step).
+///
+/// **What differs from pbrt-v4**, which falls back to area sampling below 10⁻³ sr while still
+/// reporting 1/Ω: nothing here forms the angle sum γ₀ + γ₁ + γ₂ + γ₃ − 2π. Ω is the sum of two
+/// Van Oosterom–Strackee triangles whose triple products are h·w_x·w_y exactly; η₁ − η₀ is
+/// computed from the exact width (no cancellation for a thin rectangle); 1 − cos Θ is
+/// 2 sin²(Θ/2); 1 ± η and 1 ± σ come from forms without cancellation, and the coordinates are
+/// clamped to the rectangle against the last rounding. Coordinates are rescaled by the
+/// rectangle's extent, so nothing overflows or underflows. The positions inside the rectangle
+/// are then accurate to a few ε of direction, and the density stays exactly 1/Ω at 10⁻¹⁰ sr.
+///
+/// **Density** 1/Ω with respect to **solid angle** inside the rectangle, 0 outside
+/// (membership: the ray's hit point within 16ε of angle of the rectangle, which every
+/// sample passes). **Inverse**: the hit point (x, y) of the direction on the plane; u₀ =
+/// Ω([x₀, x] × [y₀, y₁])/Ω, u₁ = (η_d(y) − η_d(y₀))/(η_d(y₁) − η_d(y₀)); within a few ε
+/// times 1/(angular size) of the input (the unit directions carry an absolute error of ε).
+///
+/// ```
+/// use mc_hemisphere::{Sampler, SphericalRectangle};
+/// use mc_core::glam::DVec3;
+///
+/// // The unit square centred 1 above the point: Ω = 4·asin(1/5).
+/// let rect = SphericalRectangle::<f64>::new(DVec3::new(-0.5, -0.5, 1.0), DVec3::X, DVec3::Y)?;
+/// assert!((rect.solid_angle() - 4.0 * 0.2f64.asin()).abs() <= 1e-15);
+/// let (w, pdf) = rect.sample_with_pdf([0.2, 0.9]);
+/// assert_eq!(pdf, rect.pdf(w));
+/// let hit = w * (1.0 / w.z);
+/// assert!(hit.x.abs() <= 0.5 && hit.y.abs() <= 0.5);
+/// let u = rect.invert(w);
+/// assert!((u[0] - 0.2).abs() <= 1e-14 && (u[1] - 0.9).abs() <= 1e-14);
+/// assert!(SphericalRectangle::<f64>::new(DVec3::new(0.0, 0.0, 0.0), DVec3::X, DVec3::Y).is_err());
+/// # Ok::<(), mc_hemisphere::WarpError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SphericalRectangle<F: Float> {
+    /// x̂, ŷ, ẑ in world space; ẑ points from the shading point toward the plane.
+    axes: [F::Vec3; 3],
+    /// The rectangle [x0, x0 + wx] × [y0, y0 + wy] at height h, all divided by its extent.
+    x0: F,
+    y0: F,
+    wx: F,
+    wy: F,
+    h: F,
+    /// η₀ = η(y₀) and η₁ − η₀ at d = h.
+    eta0: F,
+    delta_eta: F,
+    /// The signed solid angle of [0, x₀] × [y₀, y₁].
+    theta0: F,
+    solid_angle: F,
+    density: F,
+}
+
+impl<F: Float> SphericalRectangle<F> {
+    /// The rectangle with corner `corner` and edges `edge_x`, `edge_y` (orthogonal), all
+    /// relative to the shading point.
+    ///
+    /// The edge directions are used as given, except that ŷ is re-orthogonalized against x̂
+    /// (a change of at most the 16ε the orthogonality test allows).
+    ///
+    /// # Errors
+    /// [`WarpError::NonFiniteVector`] for a NaN or infinite coordinate (index 0 the corner, 1
+    /// and 2 the edges); [`WarpError::ZeroVector`] for a zero edge;
+    /// [`WarpError::NonOrthogonalEdges`] when |cos| between the edges exceeds 16ε;
+    /// [`WarpError::PointOnPlane`] when the shading point is on the rectangle's plane (the
+    /// distance rounds to 0); [`WarpError::ZeroSolidAngle`] when Ω is 0 in `F` or 1/Ω
+    /// overflows.
+    pub fn new(corner: F::Vec3, edge_x: F::Vec3, edge_y: F::Vec3) -> Result<Self, WarpError> {
+        let given = [corner, edge_x, edge_y];
+        for (index, v) in given.iter().enumerate() {
+            if !(v.x().is_finite() && v.y().is_finite() && v.z().is_finite()) {
+                return Err(WarpError::NonFiniteVector {
+                    index,
+                    vector: v.to_array().map(Float::into_f64),
+                });
+            }
+        }
+        for (index, v) in given.iter().enumerate().skip(1) {
+            if v.x() == F::ZERO && v.y() == F::ZERO && v.z() == F::ZERO {
+                return Err(WarpError::ZeroVector { index });
+            }
+        }
+        // Lengths through the cube-scaled vectors (no overflow or underflow of the squares).
+        let unit_and_length = |v: F::Vec3| {
+            let m = v.x().abs().max(v.y().abs()).max(v.z().abs());
+            let scaled = F::Vec3::new(v.x() / m, v.y() / m, v.z() / m);
+            let l = scaled.length();
+            (scaled * (F::ONE / l), l * m)
+        };
+        let (x_axis, wx) = unit_and_length(edge_x);
+        let (y_axis, wy) = unit_and_length(edge_y);
+        let cosine = x_axis.dot(y_axis);
+        if !(cosine.abs() <= F::from_f64(16.0) * F::epsilon()) {
+            return Err(WarpError::NonOrthogonalEdges {
+                cosine: cosine.into_f64(),
+            });
+        }
+        let y_axis = y_axis - x_axis * cosine;
+        let y_axis = y_axis * (F::ONE / y_axis.length());
+        let z_axis = x_axis.cross(y_axis);
+        let z_axis = z_axis * (F::ONE / z_axis.length());
+        let distance = corner.dot(z_axis);
+        if !(distance != F::ZERO) {
+            return Err(WarpError::PointOnPlane {
+                distance: distance.into_f64(),
+            });
+        }
+        let z_axis = if distance < F::ZERO { -z_axis } else { z_axis };
+        let (x0, y0, h) = (corner.dot(x_axis), corner.dot(y_axis), distance.abs());
+        // Rescale by the extent so that squares and triple products stay in range.
+        let extent = x0
+            .abs()
+            .max((x0 + wx).abs())
+            .max(y0.abs())
+            .max((y0 + wy).abs())
+            .max(h);
+        let (x0, y0, wx, wy, h) = (
+            x0 / extent,
+            y0 / extent,
+            wx / extent,
+            wy / extent,
+            h / extent,
+        );
+        let solid_angle = rectangle_solid_angle(x0, y0, wx, wy, h);
+        let density = F::ONE / solid_angle;
+        if !(solid_angle > F::ZERO && density.is_finite()) {
+            return Err(WarpError::ZeroSolidAngle {
+                solid_angle: solid_angle.into_f64(),
+            });
+        }
+        let y1 = y0 + wy;
+        let eta0 = y0 / kernels::sqrt(y0 * y0 + h * h);
+        let delta_eta = eta_difference(y0, y1, wy, h);
+        // Θ₀ = atan(p₁) − atan(p₀), p_i = x₀y_i/(h r_i), r_i = √(x₀² + y_i² + h²), as one
+        // atan2 of (p₁ − p₀, 1 + p₀p₁) scaled by h² r₀ r₁, with p₁ − p₀ from the stable
+        // difference of y/r at d₀ = √(x₀² + h²).
+        let d0 = kernels::sqrt(x0 * x0 + h * h);
+        let r0 = kernels::sqrt(d0 * d0 + y0 * y0);
+        let r1 = kernels::sqrt(d0 * d0 + y1 * y1);
+        let theta0 = (x0 * h * r0 * r1 * eta_difference(y0, y1, wy, d0))
+            .atan2(h * h * r0 * r1 + x0 * x0 * y0 * y1);
+        Ok(Self {
+            axes: [x_axis, y_axis, z_axis],
+            x0,
+            y0,
+            wx,
+            wy,
+            h,
+            eta0,
+            delta_eta,
+            theta0,
+            solid_angle,
+            density,
+        })
+    }
+
+    /// The solid angle Ω, in steradians.
+    #[inline]
+    pub fn solid_angle(&self) -> F {
+        self.solid_angle
+    }
+
+    /// The density 1/Ω inside the rectangle, per steradian.
+    #[inline]
+    pub fn density(&self) -> F {
+        self.density
+    }
+
+    /// The rectangle's frame (x̂, ŷ, ẑ) in world space; ẑ points from the shading point toward
+    /// the rectangle's plane.
+    #[inline]
+    pub fn axes(&self) -> [F::Vec3; 3] {
+        self.axes
+    }
+
+    /// The hit point (x, y) of a direction on the plane z = h of the local frame, or `None`
+    /// for a direction that does not go toward the plane.
+    #[inline]
+    fn hit(&self, w: F::Vec3) -> Option<(F, F)> {
+        let [x_axis, y_axis, z_axis] = self.axes;
+        let lz = w.dot(z_axis);
+        if !(lz > F::ZERO) {
+            return None;
+        }
+        let t = self.h / lz;
+        let (x, y) = (w.dot(x_axis) * t, w.dot(y_axis) * t);
+        if x.is_finite() && y.is_finite() {
+            Some((x, y))
+        } else {
+            None
+        }
+    }
+
+    /// Whether a unit direction lies in the spherical rectangle, within 16ε of angle.
+    #[inline]
+    pub fn contains(&self, w: F::Vec3) -> bool {
+        let Some((x, y)) = self.hit(w) else {
+            return false;
+        };
+        let x1 = self.x0 + self.wx;
+        let y1 = self.y0 + self.wy;
+        let xc = x.max(self.x0).min(x1);
+        let yc = y.max(self.y0).min(y1);
+        // 16ε of angle at the (clamped) hit point is 16ε·r²/h along the plane.
+        let tol = F::from_f64(16.0) * F::epsilon() * (xc * xc + yc * yc + self.h * self.h) / self.h;
+        x >= self.x0 - tol && x <= x1 + tol && y >= self.y0 - tol && y <= y1 + tol
+    }
+}
+
+impl<F: Float> Sampler<F> for SphericalRectangle<F> {
+    type Uniform = [F; 2];
+    type Point = F::Vec3;
+
+    fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        let (x0, y0, h) = (self.x0, self.y0, self.h);
+        let (x1, y1) = (x0 + self.wx, y0 + self.wy);
+        // Step 1: the x whose sub-rectangle [x₀, x] has solid angle u₀Ω.
+        let theta = self.theta0 + u[0] * self.solid_angle;
+        // Θ ∈ (−π, π), so Θ/(4π) ∈ (−¼, ¼): one exact-in-turns evaluation gives sin Θ and
+        // 1 − cos Θ = 2 sin²(Θ/2).
+        let (sin_half, cos_half) = kernels::sin_cos_turns(theta * F::INV_FOUR_PI);
+        let sin_theta = F::TWO * sin_half * cos_half;
+        let n = self.delta_eta + self.eta0 * (F::TWO * sin_half * sin_half);
+        let sigma =
+            sin_theta / kernels::sqrt(n * n + self.eta0 * self.eta0 * sin_theta * sin_theta);
+        // |σ| < 1 mathematically; (1 − σ)(1 + σ) is 0 only by rounding at grazing angles, where
+        // the clamp below puts x on the rectangle's far edge.
+        let x = h * sigma / safe_sqrt((F::ONE - sigma) * (F::ONE + sigma));
+        let x = if x > x0 {
+            if x < x1 { x } else { x1 }
+        } else {
+            x0
+        };
+        // Step 2: y uniform in η_d(y) = y/√(d² + y²).
+        let d = kernels::sqrt(x * x + h * h);
+        let eta_y0 = y0 / kernels::sqrt(d * d + y0 * y0);
+        let eta = eta_y0 + u[1] * eta_difference(y0, y1, self.wy, d);
+        let one_minus = (F::ONE - u[1]) * one_minus_eta(y0, d) + u[1] * one_minus_eta(y1, d);
+        let one_plus = (F::ONE - u[1]) * one_plus_eta(y0, d) + u[1] * one_plus_eta(y1, d);
+        let y = eta * d / safe_sqrt(one_minus * one_plus);
+        let y = if y > y0 {
+            if y < y1 { y } else { y1 }
+        } else {
+            y0
+        };
+        let [x_axis, y_axis, z_axis] = self.axes;
+        let w = x_axis * x + y_axis * y + z_axis * h;
+        w * (F::ONE / w.length())
+    }
+
+    /// 1/Ω per unit solid angle inside the rectangle ([`SphericalRectangle::contains`]), else 0.
+    #[inline]
+    fn pdf(&self, w: F::Vec3) -> F {
+        if self.contains(w) {
+            self.density
+        } else {
+            F::ZERO
+        }
+    }
+
+    fn invert(&self, w: F::Vec3) -> [F; 2] {
+        let Some((x, y)) = self.hit(w) else {
+            return [F::ZERO, F::ZERO];
+        };
+        let (x0, y0, h) = (self.x0, self.y0, self.h);
+        let (x1, y1) = (x0 + self.wx, y0 + self.wy);
+        let x = x.max(x0).min(x1);
+        let y = y.max(y0).min(y1);
+        let u0 = rectangle_solid_angle(x0, y0, x - x0, self.wy, h) * self.density;
+        let d = kernels::sqrt(x * x + h * h);
+        let total = eta_difference(y0, y1, self.wy, d);
+        let u1 = eta_difference(y0, y, y - y0, d) / total;
+        [clamp_uniform(u0), clamp_uniform(u1)]
+    }
+
+    #[inline]
+    fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        (self.sample(u), self.density)
+    }
+}
