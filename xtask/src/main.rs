@@ -18,6 +18,7 @@
 //!   missing (the table says which).
 
 mod bench;
+mod catalogue;
 mod estimators;
 mod registry;
 mod sample;
@@ -86,7 +87,7 @@ fn run_validate(o: &ValidateOptions) -> i32 {
     let mut jobs = Vec::new();
     macro_rules! add {
         ($f:ty) => {{
-            let mut cases = suite::samplers::<$f>(sizes);
+            let mut cases = catalogue::cases::<$f>(sizes);
             cases.extend(suite::mutants::<$f>(sizes));
             if o.include_broken {
                 cases.extend(suite::broken::<$f>(sizes));

@@ -8,7 +8,8 @@
 //! One sample per line, values separated by one space, floats in Rust's shortest round-trip
 //! form (`{:?}`), so that parsing a value back gives the same bits.
 
-use crate::registry::{CliFloat, ENTRIES, Params, build_seeded, list_line};
+use crate::catalogue::ENTRIES;
+use crate::registry::{CliFloat, Params, build_seeded, list_line};
 use mc_validate::erased::Point;
 use std::io::{BufRead, Write};
 

@@ -1,0 +1,292 @@
+//! mc-inversion's samplers: builders and validation cases.
+
+use crate::registry::{Built, CliFloat, Params, continuous, count, list, scalar, scalar_or};
+use crate::suite::{Sizes, case, own_cdf};
+use mc_inversion::{
+    AliasTable, DiscreteSampler, Exponential, Linear, PiecewiseConstant1D, PiecewiseConstant2D,
+    PiecewiseLinear1D, Tent, TruncatedExponential,
+};
+use mc_validate::Domain;
+use mc_validate::erased::DynSampler;
+use mc_validate::suite::{Case, Check};
+use statrs::distribution::ContinuousCDF;
+use std::fmt::Display;
+use std::sync::Arc;
+
+fn error(name: &str) -> impl Fn(&dyn Display) -> String + '_ {
+    move |e| format!("{name}: {e}")
+}
+
+pub fn exponential<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let e = error("exponential");
+    Ok(continuous(
+        Exponential::new(scalar::<F>(p, "rate")?).map_err(|x| e(&x))?,
+    ))
+}
+
+pub fn exponential_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let (mut c, b) = case::<F>("exponential", &[("rate", "2")]);
+    c.checks.push((own_cdf(&b), s.ks));
+    let exp = statrs::distribution::Exp::new(2.0).unwrap_or_else(|e| unreachable!("{e}"));
+    c.checks.push((
+        Check::Ks {
+            label: "statrs Exp(2)".into(),
+            cdf: Arc::new(move |x: F| exp.cdf(x.into_f64())),
+        },
+        s.ks,
+    ));
+    c.second_level.push((0, s.seeds, s.per_seed));
+    let (mut slow, b) = case::<F>("exponential", &[("rate", "1e-3")]);
+    slow.checks.push((own_cdf(&b), s.ks));
+    vec![c, slow]
+}
+
+pub fn truncated_exponential<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let e = error("truncated-exponential");
+    Ok(continuous(
+        TruncatedExponential::new(scalar::<F>(p, "rate")?, scalar::<F>(p, "max")?)
+            .map_err(|x| e(&x))?,
+    ))
+}
+
+pub fn truncated_exponential_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let (mut c, b) = case::<F>("truncated-exponential", &[("rate", "1.5"), ("max", "2")]);
+    c.checks.push((own_cdf(&b), s.ks));
+    let (rate, max) = (1.5f64, 2.0f64);
+    c.checks.push((
+        Check::Ks {
+            label: "closed form".into(),
+            cdf: Arc::new(move |x: F| {
+                let x = x.into_f64().clamp(0.0, max);
+                (-rate * x).exp_m1() / (-rate * max).exp_m1()
+            }),
+        },
+        s.ks,
+    ));
+    vec![c]
+}
+
+pub fn linear<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let e = error("linear");
+    Ok(continuous(
+        Linear::new(scalar::<F>(p, "a")?, scalar::<F>(p, "b")?).map_err(|x| e(&x))?,
+    ))
+}
+
+pub fn linear_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    [[("a", "1"), ("b", "3")], [("a", "0"), ("b", "1")]]
+        .iter()
+        .map(|pairs| {
+            let (mut c, b) = case::<F>("linear", pairs);
+            c.checks.push((own_cdf(&b), s.ks));
+            c
+        })
+        .collect()
+}
+
+pub fn tent<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let e = error("tent");
+    Ok(continuous(
+        Tent::new(scalar::<F>(p, "radius")?).map_err(|x| e(&x))?,
+    ))
+}
+
+pub fn tent_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let (mut c, b) = case::<F>("tent", &[("radius", "2")]);
+    c.checks.push((own_cdf(&b), s.ks));
+    c.checks.push((
+        Check::Ks {
+            label: "closed form".into(),
+            cdf: Arc::new(|x: F| {
+                let t = (x.into_f64() / 2.0).clamp(-1.0, 1.0);
+                if t < 0.0 {
+                    0.5 * (1.0 + t) * (1.0 + t)
+                } else {
+                    1.0 - 0.5 * (1.0 - t) * (1.0 - t)
+                }
+            }),
+        },
+        s.ks,
+    ));
+    vec![c]
+}
+
+pub fn piecewise_constant<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let e = error("piecewise-constant");
+    Ok(continuous(
+        PiecewiseConstant1D::new(
+            &list::<F>(p, "values")?,
+            scalar_or(p, "min", F::ZERO)?,
+            scalar_or(p, "max", F::ONE)?,
+        )
+        .map_err(|x| e(&x))?,
+    ))
+}
+
+/// The independent CDF of a piecewise-constant density over [min, max] (computed here in f64).
+fn piecewise_constant_cdf(
+    values: &[f64],
+    min: f64,
+    max: f64,
+) -> impl Fn(f64) -> f64 + Send + Sync + 'static {
+    let n = values.len();
+    let total: f64 = values.iter().sum();
+    let mut prefix = vec![0.0];
+    for v in values {
+        prefix.push(prefix.last().copied().unwrap_or(0.0) + v / total);
+    }
+    let values: Vec<f64> = values.iter().map(|v| v / total).collect();
+    move |x| {
+        if x <= min {
+            return 0.0;
+        }
+        if x >= max {
+            return 1.0;
+        }
+        let t = (x - min) / (max - min) * n as f64;
+        let i = (t as usize).min(n - 1);
+        prefix[i] + values[i] * (t - i as f64)
+    }
+}
+
+pub fn piecewise_constant_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let values = [1.0, 3.0, 0.0, 2.0, 0.5];
+    let (mut c, b) = case::<F>(
+        "piecewise-constant",
+        &[("values", "1,3,0,2,0.5"), ("min", "-1"), ("max", "3")],
+    );
+    c.checks.push((own_cdf(&b), s.ks));
+    let r = piecewise_constant_cdf(&values, -1.0, 3.0);
+    c.checks.push((
+        Check::Ks {
+            label: "independent cdf".into(),
+            cdf: Arc::new(move |x: F| r(x.into_f64())),
+        },
+        s.ks,
+    ));
+    vec![c]
+}
+
+pub fn piecewise_linear<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let e = error("piecewise-linear");
+    Ok(continuous(
+        PiecewiseLinear1D::new(
+            &list::<F>(p, "values")?,
+            scalar_or(p, "min", F::ZERO)?,
+            scalar_or(p, "max", F::ONE)?,
+        )
+        .map_err(|x| e(&x))?,
+    ))
+}
+
+/// The independent CDF of a piecewise-linear density through `values` at equally spaced nodes.
+fn piecewise_linear_cdf(
+    values: &[f64],
+    min: f64,
+    max: f64,
+) -> impl Fn(f64) -> f64 + Send + Sync + 'static {
+    let segments = values.len() - 1;
+    let areas: Vec<f64> = values.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+    let total: f64 = areas.iter().sum();
+    let mut prefix = vec![0.0];
+    for a in &areas {
+        prefix.push(prefix.last().copied().unwrap_or(0.0) + a / total);
+    }
+    let values = values.to_vec();
+    move |x| {
+        if x <= min {
+            return 0.0;
+        }
+        if x >= max {
+            return 1.0;
+        }
+        let t = (x - min) / (max - min) * segments as f64;
+        let i = (t as usize).min(segments - 1);
+        let s = t - i as f64;
+        let (a, b) = (values[i], values[i + 1]);
+        prefix[i] + (a * s + 0.5 * (b - a) * s * s) / total
+    }
+}
+
+pub fn piecewise_linear_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let values = [0.0, 2.0, 1.0, 3.0];
+    let (mut c, b) = case::<F>("piecewise-linear", &[("values", "0,2,1,3")]);
+    c.checks.push((own_cdf(&b), s.ks));
+    let r = piecewise_linear_cdf(&values, 0.0, 1.0);
+    c.checks.push((
+        Check::Ks {
+            label: "independent cdf".into(),
+            cdf: Arc::new(move |x: F| r(x.into_f64())),
+        },
+        s.ks,
+    ));
+    vec![c]
+}
+
+pub fn alias<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let e = error("alias");
+    let table = AliasTable::new(&list::<F>(p, "weights")?).map_err(|x| e(&x))?;
+    let pmf = (0..DiscreteSampler::len(&table))
+        .map(|i| DiscreteSampler::pmf(&table, i).into_f64())
+        .collect();
+    Ok(Built {
+        sampler: DynSampler::index(table),
+        cdf: None,
+        pmf: Some(pmf),
+        points: None,
+    })
+}
+
+pub fn alias_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    // χ² over the indices, against the weights and against the sampler's own pmf.
+    let weights = [1.0, 2.0, 0.0, 3.0, 4.0, 0.25, 7.0];
+    let (mut c, b) = case::<F>("alias", &[("weights", "1,2,0,3,4,0.25,7")]);
+    let total: f64 = weights.iter().sum();
+    c.checks.push((
+        Check::Indices {
+            label: "weights".into(),
+            probabilities: weights.iter().map(|w| w / total).collect(),
+        },
+        s.chi2,
+    ));
+    c.checks.push((
+        Check::Indices {
+            label: "own pmf".into(),
+            probabilities: b.pmf.clone().unwrap_or_default(),
+        },
+        s.chi2,
+    ));
+    c.second_level.push((0, s.seeds, s.per_seed));
+    vec![c]
+}
+
+pub fn piecewise_constant_2d<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let e = error("piecewise-constant-2d");
+    Ok(Built::of(DynSampler::planar(
+        PiecewiseConstant2D::new(
+            &list::<F>(p, "values")?,
+            count(p, "width")?,
+            count(p, "height")?,
+            [F::ZERO; 2],
+            [F::ONE; 2],
+        )
+        .map_err(|x| e(&x))?,
+    )))
+}
+
+pub fn piecewise_constant_2d_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    // On [0,1]²: the grid is aligned with the table's cells.
+    let (mut c, _) = case::<F>(
+        "piecewise-constant-2d",
+        &[
+            ("values", "1,2,0,4,3,1,0.5,2,5,1,1,2"),
+            ("width", "4"),
+            ("height", "3"),
+        ],
+    );
+    c.checks.push((
+        Check::Grid(Domain::rectangle((0.0, 1.0), (0.0, 1.0), 16, 12)),
+        s.chi2,
+    ));
+    vec![c]
+}

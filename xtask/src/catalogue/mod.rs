@@ -1,0 +1,247 @@
+//! The catalogue: every sampler of the workspace, listed once. Each entry carries its name and
+//! parameters (what `cargo xtask sample` and `--list` show), its builder from parsed parameters,
+//! and its validation cases (what `cargo xtask validate` runs), both generic over the precision.
+
+mod hemisphere;
+mod inversion;
+mod qmc;
+
+use crate::registry::{Built, CliFloat, Param, Params};
+use crate::suite::Sizes;
+use mc_validate::suite::Case;
+
+/// Builds an entry's sampler in precision `F` from its parameters and a seed (the seed matters
+/// only to randomized point sets).
+pub type Builder<F> = fn(&Params, u64) -> Result<Built<F>, String>;
+
+/// An entry's validation cases in precision `F`.
+pub type Cases<F> = fn(Sizes) -> Vec<Case<F>>;
+
+/// One sampler (or family of point sets) of the catalogue.
+pub struct Entry {
+    /// The command-line name.
+    pub name: &'static str,
+    /// Its parameters.
+    pub params: &'static [Param],
+    pub(crate) build_f32: Builder<f32>,
+    pub(crate) build_f64: Builder<f64>,
+    pub(crate) cases_f32: Cases<f32>,
+    pub(crate) cases_f64: Cases<f64>,
+}
+
+/// A parameter that must be given.
+const fn required(name: &'static str, shape: &'static str) -> Param {
+    Param {
+        name,
+        shape,
+        optional: false,
+    }
+}
+
+/// A parameter that may be left out.
+const fn optional(name: &'static str, shape: &'static str) -> Param {
+    Param {
+        name,
+        shape,
+        optional: true,
+    }
+}
+
+/// `entry!(name, [params], module::builder, module::cases)`: both precisions of a generic
+/// builder and a generic case list.
+macro_rules! entry {
+    ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident) => {
+        Entry {
+            name: $name,
+            params: &[$($param),*],
+            build_f32: $module::$build::<f32>,
+            build_f64: $module::$build::<f64>,
+            cases_f32: $cases_module::$cases::<f32>,
+            cases_f64: $cases_module::$cases::<f64>,
+        }
+    };
+}
+
+/// Every sampler, in `--list` order.
+pub const ENTRIES: &[Entry] = &[
+    entry!(
+        "exponential",
+        [required("rate", "")],
+        inversion::exponential,
+        inversion::exponential_cases
+    ),
+    entry!(
+        "truncated-exponential",
+        [required("rate", ""), required("max", "")],
+        inversion::truncated_exponential,
+        inversion::truncated_exponential_cases
+    ),
+    entry!(
+        "linear",
+        [required("a", ""), required("b", "")],
+        inversion::linear,
+        inversion::linear_cases
+    ),
+    entry!(
+        "tent",
+        [required("radius", "")],
+        inversion::tent,
+        inversion::tent_cases
+    ),
+    entry!(
+        "piecewise-constant",
+        [
+            required("values", " v1,v2,..."),
+            optional("min", ""),
+            optional("max", "")
+        ],
+        inversion::piecewise_constant,
+        inversion::piecewise_constant_cases
+    ),
+    entry!(
+        "piecewise-linear",
+        [
+            required("values", " v1,v2,..."),
+            optional("min", ""),
+            optional("max", "")
+        ],
+        inversion::piecewise_linear,
+        inversion::piecewise_linear_cases
+    ),
+    entry!(
+        "alias",
+        [required("weights", " w1,w2,...")],
+        inversion::alias,
+        inversion::alias_cases
+    ),
+    entry!(
+        "piecewise-constant-2d",
+        [
+            required("values", " ..."),
+            required("width", " W"),
+            required("height", " H")
+        ],
+        inversion::piecewise_constant_2d,
+        inversion::piecewise_constant_2d_cases
+    ),
+    entry!(
+        "uniform-hemisphere",
+        [],
+        hemisphere::uniform_hemisphere,
+        hemisphere::uniform_hemisphere_cases
+    ),
+    entry!(
+        "cosine-hemisphere",
+        [],
+        hemisphere::cosine_hemisphere,
+        hemisphere::cosine_hemisphere_cases
+    ),
+    entry!(
+        "uniform-sphere",
+        [],
+        hemisphere::uniform_sphere,
+        hemisphere::uniform_sphere_cases
+    ),
+    entry!(
+        "cone",
+        [required("cos-max", " C")],
+        hemisphere::cone,
+        hemisphere::cone_cases
+    ),
+    entry!(
+        "cosine-power",
+        [required("exponent", " N")],
+        hemisphere::cosine_power,
+        hemisphere::cosine_power_cases
+    ),
+    entry!(
+        "concentric-disk",
+        [],
+        hemisphere::concentric_disk,
+        hemisphere::concentric_disk_cases
+    ),
+    entry!(
+        "polar-disk",
+        [],
+        hemisphere::polar_disk,
+        hemisphere::polar_disk_cases
+    ),
+    entry!(
+        "uniform",
+        [required("dims", " D")],
+        qmc::uniform,
+        qmc::no_cases
+    ),
+    entry!(
+        "sobol",
+        [
+            required("dims", " D"),
+            optional("scramble", " none|xor|owen")
+        ],
+        qmc::sobol,
+        qmc::sobol_cases
+    ),
+    entry!(
+        "halton",
+        [
+            required("dims", " D"),
+            optional("scramble", " none|permute|owen")
+        ],
+        qmc::halton,
+        qmc::halton_cases
+    ),
+    entry!(
+        "owen-sobol",
+        [required("dims", " D")],
+        qmc::owen_sobol,
+        qmc::owen_sobol_cases
+    ),
+    entry!(
+        "kronecker",
+        [required("dims", " D")],
+        qmc::kronecker,
+        qmc::kronecker_cases
+    ),
+    entry!(
+        "stratified",
+        [required("strata", " N"), optional("dims", " 1|2")],
+        qmc::stratified,
+        qmc::stratified_cases
+    ),
+    entry!(
+        "latin-hypercube",
+        [required("points", " N"), required("dims", " D")],
+        qmc::latin_hypercube,
+        qmc::latin_hypercube_cases
+    ),
+    entry!(
+        "independent",
+        [required("dims", " D")],
+        qmc::independent,
+        qmc::independent_cases
+    ),
+];
+
+/// The entry named `name`, or the error that says which names exist and which is closest.
+pub fn find(name: &str) -> Result<&'static Entry, String> {
+    if let Some(entry) = ENTRIES.iter().find(|e| e.name == name) {
+        return Ok(entry);
+    }
+    let closest = ENTRIES
+        .iter()
+        .map(|e| (crate::registry::edit_distance(e.name, name), e.name))
+        .min();
+    Err(match closest {
+        Some((distance, near)) if distance <= 3 => {
+            format!(
+                "unknown sampler `{name}`: did you mean `{near}`? (see `cargo xtask sample --list`)"
+            )
+        }
+        _ => format!("unknown sampler `{name}` (see `cargo xtask sample --list`)"),
+    })
+}
+
+/// Every entry's validation cases in precision `F`, in catalogue order.
+pub fn cases<F: CliFloat>(sizes: Sizes) -> Vec<Case<F>> {
+    ENTRIES.iter().flat_map(|e| F::cases(e)(sizes)).collect()
+}
