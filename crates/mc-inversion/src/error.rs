@@ -23,8 +23,8 @@ pub enum InversionError {
         /// What it is, widened to f64.
         value: f64,
     },
-    /// Every entry is zero (or, for [`crate::Linear`], both end values are zero): there is
-    /// nothing to normalize.
+    /// Every entry is zero (or, for [`crate::Linear`], both end values are zero; for
+    /// [`crate::Bilinear`], all four corners): there is nothing to normalize.
     AllZero,
     /// The entries are finite but their sum overflows f64.
     SumOverflow,
@@ -65,6 +65,36 @@ pub enum InversionError {
         /// Its value, widened to f64.
         value: f64,
     },
+    /// An irregular table's positions and values differ in length (one value per position).
+    NodeCountMismatch {
+        /// The number of positions.
+        positions: usize,
+        /// The number of values.
+        values: usize,
+    },
+    /// A node position is NaN or infinite.
+    InvalidPosition {
+        /// Which position.
+        index: usize,
+        /// What it is, widened to f64.
+        value: f64,
+    },
+    /// A node position is not above the one before it: positions must strictly increase.
+    PositionsNotIncreasing {
+        /// Which position.
+        index: usize,
+        /// The position before it, widened to f64.
+        previous: f64,
+        /// This position, widened to f64.
+        value: f64,
+    },
+    /// A reservoir was offered a negative, NaN or infinite weight.
+    InvalidWeight {
+        /// The item's position in the stream (the number of items offered before it).
+        index: u64,
+        /// The weight, widened to f64.
+        value: f64,
+    },
 }
 
 impl fmt::Display for InversionError {
@@ -103,6 +133,25 @@ impl fmt::Display for InversionError {
             Self::InvalidParameter { name, value } => {
                 write!(f, "parameter `{name}` = {value} is out of range")
             }
+            Self::NodeCountMismatch { positions, values } => write!(
+                f,
+                "{positions} positions but {values} values: there must be one value per position"
+            ),
+            Self::InvalidPosition { index, value } => {
+                write!(f, "position {index} is {value}: positions must be finite")
+            }
+            Self::PositionsNotIncreasing {
+                index,
+                previous,
+                value,
+            } => write!(
+                f,
+                "position {index} is {value}, not above the previous {previous}: positions must strictly increase"
+            ),
+            Self::InvalidWeight { index, value } => write!(
+                f,
+                "item {index} has weight {value}: weights must be finite and non-negative"
+            ),
         }
     }
 }

@@ -7,12 +7,16 @@
 //! | [`TruncatedExponential`] (rate λ ≥ 0, max) | `[0, max]` | length | no |
 //! | [`Linear`] (a, b) | `[0, 1]` | length | no |
 //! | [`Tent`] (radius) | `[−r, r]` | length | no |
+//! | [`Bilinear`] (four corners) | `[0, 1]²` | area | no |
 //! | [`Normal`] (μ, σ), [`StandardNormal`] | `ℝ` | length | no |
 //! | [`LogNormal`] (μ, σ) | `(0, ∞)` | length | no |
 //! | [`PiecewiseConstant1D`] | `[min, max]` | length | yes |
 //! | [`PiecewiseLinear1D`] | `[min, max]` | length | yes |
+//! | [`IrregularPiecewiseLinear1D`] (nodes at any increasing positions) | `[x₀, xₙ]` | length | yes |
 //! | [`PiecewiseConstant2D`] | rectangle | area | yes |
+//! | [`PiecewiseBilinear2D`] (grid of nodes) | rectangle | area | yes |
 //! | [`AliasTable`] | `0..n` | counting | yes |
+//! | [`WeightedReservoir`] (streaming, mergeable) | the items offered | counting | no |
 //!
 //! Every sampler implements [`mc_core::Sampler`] (`sample`, `pdf`, `invert`,
 //! `sample_with_pdf`); the 1D continuous ones add [`ContinuousSampler`] (`cdf`, `support`),
@@ -94,12 +98,16 @@ extern crate alloc;
 extern crate std;
 
 mod analytic;
+mod bilinear;
 mod error;
 mod math;
+mod reservoir;
 mod normal;
 
 #[cfg(feature = "alloc")]
 mod alias;
+#[cfg(feature = "alloc")]
+mod irregular;
 #[cfg(feature = "alloc")]
 mod piecewise_constant;
 #[cfg(feature = "alloc")]
@@ -111,11 +119,17 @@ mod table;
 pub mod distr;
 
 pub use analytic::{Exponential, Linear, Tent, TruncatedExponential};
+pub use bilinear::Bilinear;
 pub use error::InversionError;
+pub use reservoir::WeightedReservoir;
 pub use normal::{LogNormal, Normal, StandardNormal};
 
 #[cfg(feature = "alloc")]
 pub use alias::AliasTable;
+#[cfg(feature = "alloc")]
+pub use bilinear::PiecewiseBilinear2D;
+#[cfg(feature = "alloc")]
+pub use irregular::IrregularPiecewiseLinear1D;
 #[cfg(feature = "alloc")]
 pub use piecewise_constant::{PiecewiseConstant1D, PiecewiseConstant2D};
 #[cfg(feature = "alloc")]

@@ -299,24 +299,8 @@ impl Grid {
     }
 }
 
-/// The value between `good` (where `ok` holds) and `bad` (where it does not) nearest `bad` for
-/// which `ok` still holds, by bisection, assuming `ok` holds on an interval around `good`.
-/// The interval halves each step, so this ends within about 1100 steps even across zero in
-/// f64 (a few dozen in practice); it runs only when rounding crossed a boundary.
-pub(crate) fn bisect<F: Float>(mut good: F, mut bad: F, ok: impl Fn(F) -> bool) -> F {
-    for _ in 0..2200 {
-        let mid = good * F::HALF + bad * F::HALF;
-        if mid == good || mid == bad || !mid.is_finite() {
-            break;
-        }
-        if ok(mid) {
-            good = mid;
-        } else {
-            bad = mid;
-        }
-    }
-    good
-}
+/// Lives in `math.rs`, so that the samplers that need no `alloc` can use it too.
+pub(crate) use crate::math::bisect;
 
 #[cfg(test)]
 mod tests {

@@ -1,0 +1,1158 @@
+//! Bilinear, PiecewiseBilinear2D, IrregularPiecewiseLinear1D and WeightedReservoir, in f32 and
+//! f64: normalization by quadrature, round trips with the worst error measured (printed with
+//! `--nocapture`), the edge uniforms, zero rows/cells/segments never sampled, typed errors,
+//! and fixed-seed χ² checks of sampled frequencies.
+//!
+//! Every χ² check uses the critical value at α = 10⁻³ (Wilson–Hilferty, within 1% of the exact
+//! quantile for these degrees of freedom, on the conservative side); with the 12 checks
+//! below, a correct implementation fails a given seed with probability below 1.2%. The seeds
+//! are fixed, so the outcome is deterministic.
+
+mod common;
+
+use common::{Case, check_point, integrate_pdf, spacing, uniform_grid};
+use mc_core::{Float, Sampler, Vector2};
+use mc_inversion::{
+    Bilinear, InversionError, IrregularPiecewiseLinear1D, PiecewiseBilinear2D, PiecewiseLinear1D,
+    WeightedReservoir,
+};
+use mc_rng::Pcg32;
+
+/// Parameters go through f32 first, so that the f32 and f64 cases are the same distribution.
+fn f<F: Float>(x: f64) -> F {
+    F::from_f64(x as f32 as f64)
+}
+
+fn fs<F: Float>(xs: &[f64]) -> Vec<F> {
+    xs.iter().map(|&x| f(x)).collect()
+}
+
+/// The χ² quantile at 1 − 10⁻³ by Wilson–Hilferty: k(1 − 2/9k + z√(2/9k))³, z = Φ⁻¹(0.999).
+fn chi2_critical(degrees_of_freedom: usize) -> f64 {
+    let k = degrees_of_freedom as f64;
+    let z = 3.090_232_306_167_813;
+    let a = 2.0 / (9.0 * k);
+    k * (1.0 - a + z * a.sqrt()).powi(3)
+}
+
+/// Pearson's χ² of `observed` against `expected` probabilities (zero-probability outcomes
+/// must have zero counts, checked here), with its degrees of freedom.
+fn chi2(observed: &[u64], probabilities: &[f64]) -> (f64, usize) {
+    let n: u64 = observed.iter().sum();
+    let mut statistic = 0.0;
+    let mut cells = 0;
+    for (&o, &p) in observed.iter().zip(probabilities) {
+        if p == 0.0 {
+            assert_eq!(o, 0, "a zero-probability outcome was drawn");
+            continue;
+        }
+        let e = p * n as f64;
+        assert!(e >= 5.0, "expected count {e} too small for χ²");
+        statistic += (o as f64 - e).powi(2) / e;
+        cells += 1;
+    }
+    (statistic, cells - 1)
+}
+
+fn assert_chi2(name: &str, observed: &[u64], probabilities: &[f64]) {
+    let (statistic, dof) = chi2(observed, probabilities);
+    let critical = chi2_critical(dof);
+    assert!(
+        statistic <= critical,
+        "{name}: χ² = {statistic} > {critical} ({dof} dof)"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// IrregularPiecewiseLinear1D
+
+fn irregular_cases<F: Float>() -> Vec<Case<F>> {
+    let tables: [(&str, &[f64], &[f64]); 6] = [
+        ("triangle [0,1,4]", &[0.0, 1.0, 4.0], &[0.0, 1.0, 0.0]),
+        (
+            "zeros at both ends [-3,-1.19,-0.5,2,10]",
+            &[-3.0, -1.19, -0.5, 2.0, 10.0],
+            &[0.0, 0.0, 1.0, 3.0, 0.0],
+        ),
+        (
+            "interior zero segment [1e-3,2e-3,1,1000]",
+            &[1e-3, 2e-3, 1.0, 1000.0],
+            &[5.0, 0.0, 0.0, 2.0],
+        ),
+        (
+            "spectrum [380,400,455.5,500,780]",
+            &[380.0, 400.0, 455.5, 500.0, 780.0],
+            &[0.1, 1e-5, 3.0, 3.0, 0.0],
+        ),
+        (
+            "across zero [-1,1e-30,1]",
+            &[-1.0, 1e-30, 1.0],
+            &[1.0, 1.0, 1.0],
+        ),
+        (
+            "far from zero [1e4,1e4+1,1e4+3]",
+            &[1e4, 1e4 + 1.0, 1e4 + 3.0],
+            &[2.0, 0.0, 7.0],
+        ),
+    ];
+    tables
+        .iter()
+        .map(|&(name, positions, values)| Case {
+            name,
+            sampler: Box::new(
+                IrregularPiecewiseLinear1D::<F>::new(&fs(positions), &fs(values)).unwrap(),
+            ),
+            roundtrip_eps: 4.0,
+        })
+        .collect()
+}
+
+fn irregular_invariants<F: Float>() {
+    let us = uniform_grid::<F>();
+    for case in irregular_cases::<F>() {
+        let s = case.sampler.as_ref();
+        let mut previous = F::neg_infinity();
+        let (mut worst, mut worst_raw) = (0.0f64, 0.0f64);
+        for &u in &us {
+            // Finite, in the support, pdf > 0 (no zero segment or zero node), sample_with_pdf
+            // consistent, invert in [0, 1), round trip within the stated bound.
+            check_point(&case, u);
+            let x = s.sample(u);
+            assert!(
+                x >= previous,
+                "{} [{}]: not monotone at u = {u:e}",
+                case.name,
+                F::NAME
+            );
+            previous = x;
+            let (normalized, raw, _) = common::roundtrip_errors(s, u);
+            worst = worst.max(normalized);
+            worst_raw = worst_raw.max(raw);
+        }
+        println!(
+            "Irregular {} [{}]: worst round trip {worst:.3} (ε + p·ulp), {worst_raw:.3} ε",
+            case.name,
+            F::NAME
+        );
+        // The edges.
+        let (lo, hi) = s.support();
+        for u in [F::ZERO, F::ONE_MINUS_EPSILON] {
+            let x = s.sample(u);
+            assert!(x >= lo && x <= hi && s.pdf(x) > F::ZERO);
+        }
+        assert_eq!(s.invert(lo), F::ZERO);
+        assert_eq!(s.invert(hi), F::ONE_MINUS_EPSILON);
+        assert_eq!(s.cdf(hi), F::ONE);
+        assert_eq!(s.pdf(lo.next_down()), F::ZERO);
+        assert_eq!(s.pdf(hi.next_up()), F::ZERO);
+        assert_eq!(s.pdf(F::nan()), F::ZERO);
+        assert!(s.cdf(F::nan()).is_nan() && s.invert(F::nan()).is_nan());
+    }
+}
+
+#[test]
+fn irregular_invariants_f32() {
+    irregular_invariants::<f32>();
+}
+
+#[test]
+fn irregular_invariants_f64() {
+    irregular_invariants::<f64>();
+}
+
+fn irregular_pdf_integrates_to_one_and_cdf_matches<F: Float>() {
+    for case in irregular_cases::<F>() {
+        let s = case.sampler.as_ref();
+        let (lo, hi) = s.support();
+        // Midpoint rule (200 000 points); O(h²) on the kinks.
+        let integral = integrate_pdf(s, 0.0);
+        assert!(
+            (integral - 1.0).abs() <= 1e-4,
+            "{} [{}]: ∫pdf = {integral}",
+            case.name,
+            F::NAME
+        );
+        // cdf against the trapezoid rule on the quadrature nodes as rounded to F (exact on
+        // each linear piece, up to the pieces cut by the quadrature nodes), at a few points.
+        let (lo, hi) = (lo.into_f64(), hi.into_f64());
+        for fraction in [0.1, 0.37, 0.5, 0.9] {
+            let x = F::from_f64(lo + fraction * (hi - lo)).into_f64();
+            let n = 100_000;
+            let h = (x - lo) / n as f64;
+            let node = |k: usize| F::from_f64(lo + k as f64 * h);
+            let trapezoid: f64 = (0..n)
+                .map(|k| {
+                    let (a, b) = (node(k), node(k + 1));
+                    let width = b.into_f64() - a.into_f64();
+                    0.5 * (s.pdf(a).into_f64() + s.pdf(b).into_f64()) * width
+                })
+                .sum();
+            let cdf = s.cdf(F::from_f64(x)).into_f64();
+            assert!(
+                (cdf - trapezoid).abs() <= 1e-4,
+                "{} [{}]: cdf({x}) = {cdf} vs ∫pdf = {trapezoid}",
+                case.name,
+                F::NAME
+            );
+        }
+    }
+}
+
+#[test]
+fn irregular_pdf_integrates_to_one_and_cdf_matches_f32() {
+    irregular_pdf_integrates_to_one_and_cdf_matches::<f32>();
+}
+
+#[test]
+fn irregular_pdf_integrates_to_one_and_cdf_matches_f64() {
+    irregular_pdf_integrates_to_one_and_cdf_matches::<f64>();
+}
+
+/// With equally spaced positions it is a PiecewiseLinear1D: an independent implementation of
+/// the same distribution (the grid arithmetic differs, so allow a few ulps).
+fn irregular_matches_uniform_spacing<F: Float>() {
+    let values = fs(&[0.0, 2.0, 1e-3, 5.0, 5.0, 0.0, 1.0]);
+    let positions: Vec<F> = (0..values.len())
+        .map(|i| F::from_f64(i as f64 * 0.5))
+        .collect();
+    let irregular = IrregularPiecewiseLinear1D::new(&positions, &values).unwrap();
+    let regular = PiecewiseLinear1D::new(&values, F::ZERO, F::from_f64(3.0)).unwrap();
+    assert_eq!(irregular.integral(), regular.integral());
+    let mut worst = 0u64;
+    for &u in &uniform_grid::<F>() {
+        let (a, b) = (irregular.sample(u), regular.sample(u));
+        worst = worst.max(mc_core::ulp::ulp_distance(a, b));
+        let (pa, pb) = (irregular.pdf(a).into_f64(), regular.pdf(a).into_f64());
+        assert!(
+            (pa - pb).abs() <= 4.0 * F::epsilon().into_f64() * pb,
+            "{pa} vs {pb}"
+        );
+    }
+    println!(
+        "Irregular vs PiecewiseLinear1D [{}]: ≤ {worst} ulps",
+        F::NAME
+    );
+    assert!(worst <= 4, "{worst} ulps");
+}
+
+#[test]
+fn irregular_matches_uniform_spacing_f32() {
+    irregular_matches_uniform_spacing::<f32>();
+}
+
+#[test]
+fn irregular_matches_uniform_spacing_f64() {
+    irregular_matches_uniform_spacing::<f64>();
+}
+
+fn irregular_errors<F: Float>() {
+    let new = |p: &[f64], v: &[f64]| IrregularPiecewiseLinear1D::<F>::new(&fs(p), &fs(v));
+    assert_eq!(
+        new(&[0.0, 1.0, 2.0], &[1.0, 1.0]),
+        Err(InversionError::NodeCountMismatch {
+            positions: 3,
+            values: 2
+        })
+    );
+    assert_eq!(new(&[], &[]), Err(InversionError::EmptyTable));
+    assert_eq!(
+        new(&[0.0], &[1.0]),
+        Err(InversionError::TooFewEntries {
+            minimum: 2,
+            found: 1
+        })
+    );
+    assert!(matches!(
+        new(&[0.0, f64::NAN, 2.0], &[1.0; 3]),
+        Err(InversionError::InvalidPosition { index: 1, value }) if value.is_nan()
+    ));
+    assert_eq!(
+        new(&[0.0, 1.0, f64::INFINITY], &[1.0; 3]),
+        Err(InversionError::InvalidPosition {
+            index: 2,
+            value: f64::INFINITY
+        })
+    );
+    assert_eq!(
+        new(&[0.0, 1.0, 1.0], &[1.0; 3]),
+        Err(InversionError::PositionsNotIncreasing {
+            index: 2,
+            previous: 1.0,
+            value: 1.0
+        })
+    );
+    assert_eq!(
+        new(&[0.0, 2.0, 1.0], &[1.0; 3]),
+        Err(InversionError::PositionsNotIncreasing {
+            index: 2,
+            previous: 2.0,
+            value: 1.0
+        })
+    );
+    assert_eq!(
+        new(&[0.0, 1.0, 2.0], &[1.0, -1.0, 1.0]),
+        Err(InversionError::InvalidEntry {
+            index: 1,
+            value: -1.0
+        })
+    );
+    assert!(matches!(
+        new(&[0.0, 1.0], &[f64::NAN, 1.0]),
+        Err(InversionError::InvalidEntry { index: 0, .. })
+    ));
+    assert_eq!(
+        new(&[0.0, 1.0, 2.0], &[0.0; 3]),
+        Err(InversionError::AllZero)
+    );
+    let error = new(&[0.0, 1.0, 2.0], &[1.0, 1.0]).unwrap_err().to_string();
+    assert!(error.contains('3') && error.contains('2'), "{error}");
+    let error = new(&[0.0, 2.0, 1.0], &[1.0; 3]).unwrap_err().to_string();
+    assert!(error.contains("position 2"), "{error}");
+}
+
+#[test]
+fn irregular_errors_f32() {
+    irregular_errors::<f32>();
+    // A span that overflows f32's density (nodes 10⁻⁴⁵ apart): a typed error.
+    let tiny = f32::from_bits(1);
+    assert!(matches!(
+        IrregularPiecewiseLinear1D::<f32>::new(&[0.0, tiny], &[1.0, 1.0]),
+        Err(InversionError::InvalidDomain { .. })
+    ));
+}
+
+#[test]
+fn irregular_errors_f64() {
+    irregular_errors::<f64>();
+    assert!(matches!(
+        IrregularPiecewiseLinear1D::<f64>::new(&[-f64::MAX, f64::MAX], &[1.0, 1.0]),
+        Err(InversionError::InvalidDomain { .. })
+    ));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bilinear and PiecewiseBilinear2D: shared 2D checks
+
+/// The u grid for 2D checks: 129 × 129 points k/128 (the last replaced by ONE_MINUS_EPSILON)
+/// plus the edge values in both coordinates.
+fn uniform_grid_2d<F: Float>() -> Vec<[F; 2]> {
+    let mut axis: Vec<F> = (0..128).map(|k| F::from_f64(k as f64 / 128.0)).collect();
+    axis.extend([
+        F::ONE_MINUS_EPSILON,
+        F::ONE_MINUS_EPSILON.next_down(),
+        F::min_positive_value(),
+        F::epsilon(),
+        F::from_f64(1.0 / 3.0),
+    ]);
+    let mut grid = Vec::with_capacity(axis.len() * axis.len());
+    for &u1 in &axis {
+        for &u0 in &axis {
+            grid.push([u0, u1]);
+        }
+    }
+    grid
+}
+
+/// Worst round-trip errors of a 2D sampler per coordinate, in units of `ε + p·ulp` (p the
+/// marginal density of y for u₁, the conditional density of x for u₀, from `marginal`), and
+/// in raw ε.
+#[derive(Default, Debug)]
+struct Worst {
+    normalized: [f64; 2],
+    raw: [f64; 2],
+    /// Coordinates whose round trip failed where the pdf is subnormal in F.
+    subnormal: usize,
+}
+
+/// The checks every 2D sampler here must pass at every `u` of the grid; `marginal(y)` is the
+/// exact marginal density of the second coordinate, `domain` the rectangle.
+fn check_2d<F: Float, S: Sampler<F, Uniform = [F; 2], Point = F::Vec2>>(
+    name: &str,
+    s: &S,
+    domain: ([f64; 2], [f64; 2]),
+    marginal: impl Fn(F) -> f64,
+    bound: f64,
+) -> Worst {
+    let eps = F::epsilon().into_f64();
+    let mut worst = Worst::default();
+    for u in uniform_grid_2d::<F>() {
+        let p = s.sample(u);
+        let (x, y) = (p.x(), p.y());
+        assert!(
+            x.is_finite() && y.is_finite(),
+            "{name} [{}]: sample({u:?}) = ({x:e}, {y:e})",
+            F::NAME
+        );
+        let (lo, hi) = domain;
+        assert!(
+            x.into_f64() >= lo[0]
+                && x.into_f64() <= hi[0]
+                && y.into_f64() >= lo[1]
+                && y.into_f64() <= hi[1],
+            "{name} [{}]: sample({u:?}) = ({x:e}, {y:e}) outside",
+            F::NAME
+        );
+        let pdf = s.pdf(p);
+        assert!(
+            pdf > F::ZERO && pdf.is_finite(),
+            "{name} [{}]: pdf(sample({u:?}) = ({x:e}, {y:e})) = {pdf:e}",
+            F::NAME
+        );
+        let (q, pdf2) = s.sample_with_pdf(u);
+        assert!(q.x() == x && q.y() == y && pdf2 == pdf);
+        let back = s.invert(p);
+        for k in 0..2 {
+            assert!(
+                back[k] >= F::ZERO && back[k] < F::ONE,
+                "{name} [{}]: invert = {back:?}",
+                F::NAME
+            );
+        }
+        let m = marginal(y);
+        let densities = [pdf.into_f64() / m, m];
+        let coordinates = [x, y];
+        for k in 0..2 {
+            let raw = (back[k].into_f64() - u[k].into_f64()).abs();
+            let normalized = raw / (eps + densities[k] * spacing(coordinates[k]));
+            if pdf < F::min_positive_value() && !(normalized <= bound) {
+                // A density below F's normal range (within ~10⁻³⁸ of a zero corner or edge
+                // in f32): the sample was moved to the nearest point where the density is
+                // representable, so the round trip cannot hold there. Counted, not asserted.
+                worst.subnormal += 1;
+                continue;
+            }
+            assert!(
+                normalized <= bound,
+                "{name} [{}]: round trip of u{k} at {u:?}: {normalized} (raw {raw:e})",
+                F::NAME
+            );
+            worst.normalized[k] = worst.normalized[k].max(normalized);
+            worst.raw[k] = worst.raw[k].max(raw / eps);
+        }
+    }
+    println!(
+        "{name} [{}]: worst round trip u0 {:.3} / u1 {:.3} (ε + p·ulp); raw {:.3} / {:.3} ε; {} moved samples (subnormal pdf) not asserted",
+        F::NAME,
+        worst.normalized[0],
+        worst.normalized[1],
+        worst.raw[0],
+        worst.raw[1],
+        worst.subnormal
+    );
+    worst
+}
+
+/// Midpoint rule on an `n[0] × n[1]` grid over the rectangle.
+fn integrate_2d<F: Float>(
+    pdf: impl Fn(F, F) -> F,
+    (lo, hi): ([f64; 2], [f64; 2]),
+    n: [usize; 2],
+) -> f64 {
+    let (hx, hy) = ((hi[0] - lo[0]) / n[0] as f64, (hi[1] - lo[1]) / n[1] as f64);
+    let mut sum = 0.0;
+    for j in 0..n[1] {
+        for i in 0..n[0] {
+            let x = F::from_f64(lo[0] + (i as f64 + 0.5) * hx);
+            let y = F::from_f64(lo[1] + (j as f64 + 0.5) * hy);
+            sum += pdf(x, y).into_f64();
+        }
+    }
+    sum * hx * hy
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bilinear
+
+const CORNER_SETS: [[f64; 4]; 7] = [
+    [1.0, 2.0, 3.0, 4.0],
+    [0.0, 1.0, 0.0, 1.0],
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 5.0],
+    [0.0, 0.0, 1.0, 1.0],
+    [1e-30, 1.0, 1.0, 1.0],
+    [0.0, 7.0, 7.0, 0.0],
+];
+
+fn bilinear_marginal<F: Float>(b: &Bilinear<F>) -> impl Fn(F) -> f64 + '_ {
+    // The pdf is linear in x along y = const: ∫₀¹ p dx = (p(0, y) + p(1, y))/2.
+    move |y| {
+        let at = |x: F| b.pdf(F::Vec2::new(x, y)).into_f64();
+        0.5 * (at(F::ZERO) + at(F::ONE))
+    }
+}
+
+fn bilinear_invariants<F: Float>() {
+    for corners in CORNER_SETS {
+        let b = Bilinear::<F>::new(corners.map(f)).unwrap();
+        let name = format!("Bilinear {corners:?}");
+        check_2d(&name, &b, ([0.0; 2], [1.0; 2]), bilinear_marginal(&b), 4.0);
+        let integral = integrate_2d(
+            |x, y| b.pdf(F::Vec2::new(x, y)),
+            ([0.0; 2], [1.0; 2]),
+            [400; 2],
+        );
+        assert!(
+            (integral - 1.0).abs() <= 1e-6,
+            "{name} [{}]: ∫pdf = {integral}",
+            F::NAME
+        );
+        assert_eq!(b.pdf(F::Vec2::new(F::ONE.next_up(), F::HALF)), F::ZERO);
+        assert_eq!(
+            b.pdf(F::Vec2::new(F::HALF, -F::min_positive_value())),
+            F::ZERO
+        );
+        assert_eq!(b.pdf(F::Vec2::new(F::nan(), F::HALF)), F::ZERO);
+    }
+}
+
+#[test]
+fn bilinear_invariants_f32() {
+    bilinear_invariants::<f32>();
+}
+
+#[test]
+fn bilinear_invariants_f64() {
+    bilinear_invariants::<f64>();
+}
+
+/// The inverse is the pair of CDFs: check it against quadrature of the pdf.
+fn bilinear_invert_is_the_cdf<F: Float>() {
+    let b = Bilinear::<F>::new(fs(&[1.0, 2.0, 0.0, 4.0]).try_into().unwrap()).unwrap();
+    let pdf = |x: f64, y: f64| {
+        b.pdf(F::Vec2::new(F::from_f64(x), F::from_f64(y)))
+            .into_f64()
+    };
+    let n = 2000;
+    for (x, y) in [(0.3, 0.6), (0.9, 0.1), (0.5, 0.5)] {
+        // P(y) = ∫₀^y ∫₀¹ p; P(x | y) = ∫₀^x p(·, y) / ∫₀¹ p(·, y); midpoint rule (exact for
+        // the linear x direction, O(h²) in y).
+        let marginal_at = |t: f64| 0.5 * (pdf(0.0, t) + pdf(1.0, t));
+        let hy = y / n as f64;
+        let cdf_y: f64 = (0..n)
+            .map(|k| marginal_at((k as f64 + 0.5) * hy) * hy)
+            .sum();
+        let hx = x / n as f64;
+        let partial: f64 = (0..n).map(|k| pdf((k as f64 + 0.5) * hx, y) * hx).sum();
+        let cdf_x = partial / marginal_at(y);
+        let u = b.invert(F::Vec2::new(F::from_f64(x), F::from_f64(y)));
+        let tolerance = 1e-6 + 4.0 * F::epsilon().into_f64();
+        assert!(
+            (u[1].into_f64() - cdf_y).abs() <= tolerance
+                && (u[0].into_f64() - cdf_x).abs() <= tolerance,
+            "[{}] invert({x}, {y}) = {u:?} vs ({cdf_x}, {cdf_y})",
+            F::NAME
+        );
+    }
+}
+
+#[test]
+fn bilinear_invert_is_the_cdf_f32() {
+    bilinear_invert_is_the_cdf::<f32>();
+}
+
+#[test]
+fn bilinear_invert_is_the_cdf_f64() {
+    bilinear_invert_is_the_cdf::<f64>();
+}
+
+fn bilinear_equal_corners_are_uniform_exactly<F: Float>() {
+    for value in [1.0, 0.25, 3e-20, 7e30] {
+        let b = Bilinear::<F>::new([f(value); 4]).unwrap();
+        for u in uniform_grid_2d::<F>() {
+            let p = b.sample(u);
+            assert!(
+                p.x() == u[0] && p.y() == u[1],
+                "[{}] {value}: sample({u:?}) = ({:e}, {:e})",
+                F::NAME,
+                p.x(),
+                p.y()
+            );
+            assert_eq!(b.pdf(p), F::ONE);
+            assert_eq!(b.invert(p), u);
+        }
+    }
+}
+
+#[test]
+fn bilinear_equal_corners_are_uniform_exactly_f32() {
+    bilinear_equal_corners_are_uniform_exactly::<f32>();
+}
+
+#[test]
+fn bilinear_equal_corners_are_uniform_exactly_f64() {
+    bilinear_equal_corners_are_uniform_exactly::<f64>();
+}
+
+fn bilinear_errors<F: Float>() {
+    assert_eq!(
+        Bilinear::<F>::new([F::ZERO; 4]),
+        Err(InversionError::AllZero)
+    );
+    assert_eq!(
+        Bilinear::<F>::new([F::ONE, F::ONE, -F::ONE, F::ONE]),
+        Err(InversionError::InvalidEntry {
+            index: 2,
+            value: -1.0
+        })
+    );
+    assert!(matches!(
+        Bilinear::<F>::new([F::nan(), F::ONE, F::ONE, F::ONE]),
+        Err(InversionError::InvalidEntry { index: 0, value }) if value.is_nan()
+    ));
+    assert_eq!(
+        Bilinear::<F>::new([F::ONE, F::ONE, F::ONE, F::infinity()]),
+        Err(InversionError::InvalidEntry {
+            index: 3,
+            value: f64::INFINITY
+        })
+    );
+    // The largest finite corners are fine (the sum is taken after scaling).
+    let huge = Bilinear::<F>::new([F::max_value(); 4]).unwrap();
+    assert_eq!(huge.pdf(F::Vec2::new(F::HALF, F::HALF)), F::ONE);
+    assert_eq!(huge.corners(), [F::max_value(); 4]);
+}
+
+#[test]
+fn bilinear_errors_f32() {
+    bilinear_errors::<f32>();
+}
+
+#[test]
+fn bilinear_errors_f64() {
+    bilinear_errors::<f64>();
+}
+
+/// χ² over a 16 × 16 grid of cells: each cell's exact probability is the bilinear integral
+/// (the corner average of its four corners' pdf, times its area).
+fn bilinear_chi2<F: Float>(seed: u64) {
+    let b = Bilinear::<F>::new(fs(&[0.0, 1.0, 3.0, 0.5]).try_into().unwrap()).unwrap();
+    let cells = 16;
+    let probability = |i: usize, j: usize| {
+        let at = |a: usize, c: usize| {
+            let p = F::Vec2::new(
+                F::from_f64(a as f64 / cells as f64),
+                F::from_f64(c as f64 / cells as f64),
+            );
+            b.pdf(p).into_f64()
+        };
+        (at(i, j) + at(i + 1, j) + at(i, j + 1) + at(i + 1, j + 1)) / 4.0 / (cells * cells) as f64
+    };
+    let probabilities: Vec<f64> = (0..cells * cells)
+        .map(|k| probability(k % cells, k / cells))
+        .collect();
+    let mut rng = Pcg32::new(seed, 15);
+    let mut counts = vec![0u64; cells * cells];
+    for _ in 0..40_000 {
+        let p = b.sample(rng.uniform_2d());
+        let i = ((p.x().into_f64() * cells as f64) as usize).min(cells - 1);
+        let j = ((p.y().into_f64() * cells as f64) as usize).min(cells - 1);
+        counts[j * cells + i] += 1;
+    }
+    // Pool the cells expected below 5 (near the zero corner) into one.
+    let (mut pooled_count, mut pooled_p) = (0u64, 0.0);
+    let (mut observed, mut expected) = (Vec::new(), Vec::new());
+    for (&c, &p) in counts.iter().zip(&probabilities) {
+        if p * 40_000.0 < 5.0 {
+            pooled_count += c;
+            pooled_p += p;
+        } else {
+            observed.push(c);
+            expected.push(p);
+        }
+    }
+    if pooled_p > 0.0 {
+        observed.push(pooled_count);
+        expected.push(pooled_p);
+    }
+    assert_chi2(&format!("Bilinear χ² [{}]", F::NAME), &observed, &expected);
+}
+
+#[test]
+fn bilinear_frequencies_match_the_pdf() {
+    bilinear_chi2::<f32>(1);
+    bilinear_chi2::<f64>(2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// PiecewiseBilinear2D
+
+struct Table {
+    name: &'static str,
+    values: &'static [f64],
+    columns: usize,
+    rows: usize,
+    min: [f64; 2],
+    max: [f64; 2],
+}
+
+const TABLES: [Table; 4] = [
+    Table {
+        name: "4×3 with a zero node row and a zero column",
+        values: &[
+            0.0, 1.0, 2.0, 1.0, //
+            0.0, 0.0, 0.0, 0.0, //
+            0.0, 3.0, 0.5, 4.0,
+        ],
+        columns: 4,
+        rows: 3,
+        min: [0.0, 0.0],
+        max: [2.0, 1.0],
+    },
+    Table {
+        name: "5×4 with zero cells inside, off zero",
+        values: &[
+            1.0, 1.0, 0.0, 0.0, 2.0, //
+            1.0, 1.0, 0.0, 0.0, 2.0, //
+            0.0, 0.0, 0.0, 0.0, 0.0, //
+            0.0, 0.0, 0.0, 5.0, 1e-3,
+        ],
+        columns: 5,
+        rows: 4,
+        min: [-67.4, 10.0],
+        max: [-1.19, 13.0],
+    },
+    Table {
+        name: "3×5 leading and trailing zero rows",
+        values: &[
+            0.0, 0.0, 0.0, //
+            0.0, 0.0, 0.0, //
+            1.0, 2.0, 3.0, //
+            0.0, 0.0, 0.0, //
+            0.0, 0.0, 0.0,
+        ],
+        columns: 3,
+        rows: 5,
+        min: [0.0, -1.0],
+        max: [1.0, 1.0],
+    },
+    Table {
+        name: "2×2 one lit corner",
+        values: &[0.0, 0.0, 0.0, 1.0],
+        columns: 2,
+        rows: 2,
+        min: [0.0, 0.0],
+        max: [1.0, 1.0],
+    },
+];
+
+fn build<F: Float>(t: &Table) -> PiecewiseBilinear2D<F> {
+    PiecewiseBilinear2D::new(&fs(t.values), t.columns, t.rows, t.min.map(f), t.max.map(f)).unwrap()
+}
+
+/// The domain as the sampler stores it (after rounding through f32).
+fn domain_of<F: Float>(t: &Table) -> ([f64; 2], [f64; 2]) {
+    (
+        t.min.map(|v| f::<F>(v).into_f64()),
+        t.max.map(|v| f::<F>(v).into_f64()),
+    )
+}
+
+/// The exact marginal of y: along y = const the pdf is linear between node columns, so the
+/// trapezoid rule over the columns is exact.
+fn table_marginal<F: Float>(
+    s: &PiecewiseBilinear2D<F>,
+    (lo, hi): ([f64; 2], [f64; 2]),
+) -> impl Fn(F) -> f64 + '_ {
+    let n = s.columns() - 1;
+    move |y| {
+        let h = (hi[0] - lo[0]) / n as f64;
+        (0..n)
+            .map(|i| {
+                let at = |k: usize| {
+                    let x = if k == n { hi[0] } else { lo[0] + k as f64 * h };
+                    s.pdf(F::Vec2::new(F::from_f64(x), y)).into_f64()
+                };
+                0.5 * (at(i) + at(i + 1)) * h
+            })
+            .sum()
+    }
+}
+
+fn table_invariants<F: Float>() {
+    for t in &TABLES {
+        let s = build::<F>(t);
+        let domain = domain_of::<F>(t);
+        check_2d(t.name, &s, domain, table_marginal(&s, domain), 8.0);
+        // Midpoint rule on a grid aligned with the cells: exact for a bilinear cell (its
+        // mean is its centre value), so only rounding remains.
+        let (lo, hi) = domain;
+        let sub = 40;
+        let n = [sub * (t.columns - 1), sub * (t.rows - 1)];
+        let integral = integrate_2d(|x, y| s.pdf(F::Vec2::new(x, y)), domain, n);
+        let tolerance = if F::MANTISSA_DIGITS == 24 {
+            1e-5
+        } else {
+            1e-12
+        };
+        assert!(
+            (integral - 1.0).abs() <= tolerance,
+            "{} [{}]: ∫pdf = {integral}",
+            t.name,
+            F::NAME
+        );
+        assert_eq!(
+            s.pdf(F::Vec2::new(
+                F::from_f64(hi[0]).next_up(),
+                F::from_f64(lo[1])
+            )),
+            F::ZERO
+        );
+        assert_eq!(s.pdf(F::Vec2::new(F::from_f64(lo[0]), F::nan())), F::ZERO);
+        assert!(s.invert(F::Vec2::new(F::nan(), F::ZERO))[0].is_nan());
+    }
+}
+
+#[test]
+fn table_invariants_f32() {
+    table_invariants::<f32>();
+}
+
+#[test]
+fn table_invariants_f64() {
+    table_invariants::<f64>();
+}
+
+/// A 2×2 table over the unit square is a [`Bilinear`]: an independent path to the same
+/// distribution (the normalizations differ, so allow a few ulps).
+fn table_matches_bilinear<F: Float>() {
+    for corners in CORNER_SETS {
+        let b = Bilinear::<F>::new(corners.map(f)).unwrap();
+        let s = PiecewiseBilinear2D::<F>::new(&corners.map(f), 2, 2, [F::ZERO; 2], [F::ONE; 2])
+            .unwrap();
+        let mut worst = 0u64;
+        for u in uniform_grid_2d::<F>() {
+            let (p, q) = (b.sample(u), s.sample(u));
+            let d = mc_core::ulp::ulp_distance(p.x(), q.x())
+                .max(mc_core::ulp::ulp_distance(p.y(), q.y()));
+            worst = worst.max(d);
+            let (pb, ps) = (b.pdf(p).into_f64(), s.pdf(p).into_f64());
+            assert!((pb - ps).abs() <= 8.0 * F::epsilon().into_f64() * pb);
+        }
+        println!(
+            "PiecewiseBilinear2D vs Bilinear {corners:?} [{}]: ≤ {worst} ulps",
+            F::NAME
+        );
+        assert!(worst <= 8, "{corners:?} [{}]: {worst} ulps", F::NAME);
+    }
+}
+
+#[test]
+fn table_matches_bilinear_f32() {
+    table_matches_bilinear::<f32>();
+}
+
+#[test]
+fn table_matches_bilinear_f64() {
+    table_matches_bilinear::<f64>();
+}
+
+/// χ² over the table's cells, each cell's exact probability being its corner average times its
+/// area; cells with four zero corners must never be hit.
+fn table_chi2<F: Float>(t: &Table, seed: u64) {
+    let s = build::<F>(t);
+    let (lo, hi) = domain_of::<F>(t);
+    let (nx, ny) = (t.columns - 1, t.rows - 1);
+    let (hx, hy) = ((hi[0] - lo[0]) / nx as f64, (hi[1] - lo[1]) / ny as f64);
+    let node = |i: usize, j: usize| t.values[j * t.columns + i];
+    let total: f64 = (0..ny)
+        .flat_map(|j| (0..nx).map(move |i| (i, j)))
+        .map(|(i, j)| node(i, j) + node(i + 1, j) + node(i, j + 1) + node(i + 1, j + 1))
+        .sum();
+    let probabilities: Vec<f64> = (0..nx * ny)
+        .map(|k| {
+            let (i, j) = (k % nx, k / nx);
+            (node(i, j) + node(i + 1, j) + node(i, j + 1) + node(i + 1, j + 1)) / total
+        })
+        .collect();
+    let mut rng = Pcg32::new(seed, 150);
+    let n = 20_000;
+    let mut counts = vec![0u64; nx * ny];
+    for _ in 0..n {
+        let p = s.sample(rng.uniform_2d());
+        // A sample on a cell edge is counted in the cell whose pdf lookup it gets; the edge has
+        // measure zero, so this does not bias the test.
+        let i = (((p.x().into_f64() - lo[0]) / hx) as usize).min(nx - 1);
+        let j = (((p.y().into_f64() - lo[1]) / hy) as usize).min(ny - 1);
+        counts[j * nx + i] += 1;
+    }
+    let (mut observed, mut expected) = (Vec::new(), Vec::new());
+    let (mut pooled_count, mut pooled_p) = (0u64, 0.0);
+    for (&c, &p) in counts.iter().zip(&probabilities) {
+        if p == 0.0 {
+            assert_eq!(c, 0, "{}: a zero cell was sampled", t.name);
+        } else if p * n as f64 >= 5.0 {
+            observed.push(c);
+            expected.push(p);
+        } else {
+            pooled_count += c;
+            pooled_p += p;
+        }
+    }
+    if pooled_p > 0.0 {
+        observed.push(pooled_count);
+        expected.push(pooled_p);
+    }
+    if observed.len() > 1 {
+        assert_chi2(
+            &format!("{} χ² [{}]", t.name, F::NAME),
+            &observed,
+            &expected,
+        );
+    }
+}
+
+#[test]
+fn table_frequencies_match_the_cells() {
+    for (k, t) in TABLES.iter().take(3).enumerate() {
+        table_chi2::<f32>(t, 10 + k as u64);
+        table_chi2::<f64>(t, 20 + k as u64);
+    }
+}
+
+fn table_errors<F: Float>() {
+    let one = [F::ONE; 6];
+    let (lo, hi) = ([F::ZERO; 2], [F::ONE; 2]);
+    let new = |v: &[F], c, r| PiecewiseBilinear2D::<F>::new(v, c, r, lo, hi);
+    assert_eq!(new(&one, 0, 6), Err(InversionError::EmptyTable));
+    assert_eq!(
+        new(&one, 6, 1),
+        Err(InversionError::TooFewEntries {
+            minimum: 2,
+            found: 1
+        })
+    );
+    assert_eq!(
+        new(&one, 2, 2),
+        Err(InversionError::LengthMismatch {
+            expected: 4,
+            found: 6
+        })
+    );
+    assert_eq!(new(&one, usize::MAX, 2), Err(InversionError::SizeOverflow));
+    let mut bad = one;
+    bad[4] = -F::ONE;
+    assert_eq!(
+        new(&bad, 3, 2),
+        Err(InversionError::InvalidEntry {
+            index: 4,
+            value: -1.0
+        })
+    );
+    assert_eq!(new(&[F::ZERO; 6], 3, 2), Err(InversionError::AllZero));
+    assert!(matches!(
+        PiecewiseBilinear2D::<F>::new(&one, 3, 2, [F::ONE, F::ZERO], [F::ONE, F::ONE]),
+        Err(InversionError::InvalidDomain { .. })
+    ));
+    assert!(matches!(
+        PiecewiseBilinear2D::<F>::new(&one, 3, 2, [F::ZERO, F::nan()], [F::ONE, F::ONE]),
+        Err(InversionError::InvalidDomain { .. })
+    ));
+    let s = new(&one, 3, 2).unwrap();
+    assert_eq!((s.columns(), s.rows(), s.integral()), (3, 2, 1.0));
+    assert_eq!(s.domain(), (lo, hi));
+}
+
+#[test]
+fn table_errors_f32() {
+    table_errors::<f32>();
+    // Nodes so far apart in value that the small one's density underflows f32.
+    let values = [f32::MAX / 8.0, 0.0, 0.0, f32::MAX / 8.0, 0.0, 1e-45];
+    assert!(matches!(
+        PiecewiseBilinear2D::<f32>::new(&values, 3, 2, [0.0; 2], [1.0; 2]),
+        Err(InversionError::UnrepresentableBin { index: 1 })
+    ));
+}
+
+#[test]
+fn table_errors_f64() {
+    table_errors::<f64>();
+}
+
+// ---------------------------------------------------------------------------------------------
+// WeightedReservoir
+
+const WEIGHTS: [f64; 8] = [1.0, 0.0, 3.0, 0.5, 2.0, 0.0, 7.0, 1.5];
+
+/// One reservoir over `WEIGHTS[range]`, driven by `rng`.
+fn stream<F: Float>(
+    range: core::ops::Range<usize>,
+    rng: &mut Pcg32,
+) -> WeightedReservoir<usize, F> {
+    let mut reservoir = WeightedReservoir::new();
+    for k in range {
+        reservoir.add(k, f(WEIGHTS[k]), rng.uniform()).unwrap();
+    }
+    reservoir
+}
+
+fn check_selected<F: Float>(reservoir: &WeightedReservoir<usize, F>) -> usize {
+    let &k = reservoir.selected().expect("a positive weight was offered");
+    // The #250 regression, on every draw: the held weight is the held item's own weight.
+    assert_eq!(reservoir.selected_weight(), f::<F>(WEIGHTS[k]));
+    let total: f64 = WEIGHTS.iter().map(|&w| f::<F>(w).into_f64()).sum();
+    assert_eq!(reservoir.weight_sum(), total);
+    assert_eq!(
+        reservoir.selected_probability(),
+        F::from_f64(f::<F>(WEIGHTS[k]).into_f64() / total)
+    );
+    assert_eq!(reservoir.count(), WEIGHTS.len() as u64);
+    k
+}
+
+fn reservoir_frequencies<F: Float>(seed: u64) {
+    let total: f64 = WEIGHTS.iter().sum();
+    let probabilities: Vec<f64> = WEIGHTS.iter().map(|w| w / total).collect();
+    let trials = 20_000;
+    let mut rng = Pcg32::new(seed, 250);
+    // One stream; two merged halves; three merged pieces, merged in a tree.
+    let mut single = [0u64; 8];
+    let mut halves = [0u64; 8];
+    let mut tree = [0u64; 8];
+    for _ in 0..trials {
+        single[check_selected(&stream::<F>(0..8, &mut rng))] += 1;
+
+        let mut left = stream::<F>(0..3, &mut rng);
+        left.merge(stream(3..8, &mut rng), rng.uniform()).unwrap();
+        halves[check_selected(&left)] += 1;
+
+        let mut a = stream::<F>(0..2, &mut rng);
+        let mut b = stream::<F>(2..5, &mut rng);
+        b.merge(stream(5..8, &mut rng), rng.uniform()).unwrap();
+        // Merging into an empty reservoir, and merging an empty one, change nothing.
+        let mut empty = WeightedReservoir::<usize, F>::new();
+        empty.merge(b, rng.uniform()).unwrap();
+        empty
+            .merge(WeightedReservoir::new(), rng.uniform())
+            .unwrap();
+        a.merge(empty, rng.uniform()).unwrap();
+        tree[check_selected(&a)] += 1;
+    }
+    for (name, counts) in [("single", single), ("halves", halves), ("tree", tree)] {
+        assert_chi2(
+            &format!("reservoir {name} [{}]", F::NAME),
+            &counts,
+            &probabilities,
+        );
+    }
+    // The merged and single-stream counts against each other (homogeneity, 5 dof): the same
+    // distribution, without reference to the weights.
+    let (mut statistic, mut dof) = (0.0, 0usize);
+    for k in 0..8 {
+        let (a, b) = (single[k] as f64, halves[k] as f64);
+        if a + b > 0.0 {
+            statistic += (a - b).powi(2) / (a + b);
+            dof += 1;
+        }
+    }
+    let critical = chi2_critical(dof - 1);
+    assert!(
+        statistic <= critical,
+        "single vs halves: {statistic} > {critical}"
+    );
+}
+
+#[test]
+fn reservoir_frequencies_f32() {
+    reservoir_frequencies::<f32>(7);
+}
+
+#[test]
+fn reservoir_frequencies_f64() {
+    reservoir_frequencies::<f64>(8);
+}
+
+/// pbrt-v4 issue #250: its merge went through `Add(other.reservoir, other.weightSum)`, which set
+/// the held item's weight to the other reservoir's *weight sum*.
+fn merge_keeps_the_selected_weight<F: Float>() {
+    let mut a = WeightedReservoir::<char, F>::new();
+    a.add('a', F::ONE, F::ZERO).unwrap();
+    let mut b = WeightedReservoir::<char, F>::new();
+    b.add('b', F::TWO, F::ZERO).unwrap();
+    b.add('c', f(6.0), F::ZERO).unwrap(); // 0 < 6/8: taken
+    assert_eq!(
+        (b.selected(), b.selected_weight(), b.weight_sum()),
+        (Some(&'c'), f(6.0), 8.0)
+    );
+    assert!(a.merge(b, F::ZERO).unwrap()); // 0 < 8/9: b's item taken
+    assert_eq!(a.selected(), Some(&'c'));
+    assert_eq!(a.selected_weight(), f(6.0), "pbrt-v4 #250 would give 8");
+    assert_eq!(a.weight_sum(), 9.0);
+    assert_eq!(a.selected_probability(), F::from_f64(6.0 / 9.0));
+    assert_eq!(a.count(), 3);
+    // And when the merge keeps its own item, the weight stays too.
+    let mut c = WeightedReservoir::<char, F>::new();
+    c.add('d', f(5.0), F::ZERO).unwrap();
+    let mut d = WeightedReservoir::<char, F>::new();
+    d.add('e', F::ONE, F::ZERO).unwrap();
+    assert!(!c.merge(d, F::HALF).unwrap()); // 0.5 ≥ 1/6: kept
+    assert_eq!((c.selected(), c.selected_weight()), (Some(&'d'), f(5.0)));
+    assert_eq!(c.into_selected(), Some(('d', f(5.0))));
+}
+
+#[test]
+fn merge_keeps_the_selected_weight_f32() {
+    merge_keeps_the_selected_weight::<f32>();
+}
+
+#[test]
+fn merge_keeps_the_selected_weight_f64() {
+    merge_keeps_the_selected_weight::<f64>();
+}
+
+fn reservoir_edges_and_errors<F: Float>() {
+    let mut r = WeightedReservoir::<u8, F>::default();
+    assert_eq!(
+        (
+            r.selected(),
+            r.selected_weight(),
+            r.weight_sum(),
+            r.selected_probability()
+        ),
+        (None, F::ZERO, 0.0, F::ZERO)
+    );
+    // Zero weights are counted and never taken, whatever u.
+    assert!(!r.add(0, F::ZERO, F::ZERO).unwrap());
+    assert!(!r.add(1, -F::ZERO, F::ZERO).unwrap());
+    assert!(!r.has_selected() && r.count() == 2);
+    // The first positive weight is taken at the top uniform too.
+    assert!(
+        r.add(2, F::min_positive_value(), F::ONE_MINUS_EPSILON)
+            .unwrap()
+    );
+    assert_eq!(r.selected_probability(), F::ONE);
+    // `u < share`, strictly: an item with half the sum is taken on [0, ½) only.
+    let mut twin = r;
+    assert!(
+        twin.add(3, F::min_positive_value(), F::HALF.next_down())
+            .unwrap()
+    );
+    assert!(!r.add(3, F::min_positive_value(), F::HALF).unwrap());
+    assert_eq!(r.selected_probability(), F::HALF);
+    let before = r;
+    for bad in [-F::ONE, F::nan(), F::infinity(), F::neg_infinity()] {
+        let error = r.add(9, bad, F::ZERO).unwrap_err();
+        assert!(matches!(
+            error,
+            InversionError::InvalidWeight { index: 4, value }
+                if value == bad.into_f64() || value.is_nan() && bad.is_nan()
+        ));
+        assert!(error.to_string().contains("item 4"), "{error}");
+        assert_eq!(r, before, "unchanged on error");
+    }
+}
+
+#[test]
+fn reservoir_edges_and_errors_f32() {
+    reservoir_edges_and_errors::<f32>();
+}
+
+#[test]
+fn reservoir_edges_and_errors_f64() {
+    reservoir_edges_and_errors::<f64>();
+    let mut r = WeightedReservoir::<u8, f64>::new();
+    r.add(0, f64::MAX, 0.5).unwrap();
+    let before = r;
+    assert_eq!(r.add(1, f64::MAX, 0.5), Err(InversionError::SumOverflow));
+    assert_eq!(r.merge(before, 0.5), Err(InversionError::SumOverflow));
+    assert_eq!(r, before);
+}
