@@ -11,6 +11,7 @@ use rand::distr::Distribution;
 #[cfg(feature = "alloc")]
 use crate::{AliasTable, PiecewiseConstant1D, PiecewiseConstant2D, PiecewiseLinear1D};
 use crate::{Exponential, Linear, Tent, TruncatedExponential};
+use crate::{LogNormal, Logistic, Normal, StandardNormal, TrimmedLogistic};
 
 /// One canonical uniform in `[0, 1)` from `rng`.
 #[inline]
@@ -34,6 +35,15 @@ macro_rules! continuous {
 }
 
 continuous!(Exponential, TruncatedExponential, Linear, Tent);
+continuous!(Normal, LogNormal, Logistic, TrimmedLogistic);
+
+impl<F: Float> Distribution<F> for StandardNormal {
+    #[inline]
+    fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> F {
+        Sampler::<F>::sample(self, canonical(rng))
+    }
+}
+
 #[cfg(feature = "alloc")]
 continuous!(PiecewiseConstant1D, PiecewiseLinear1D);
 

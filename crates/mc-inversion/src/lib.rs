@@ -10,6 +10,8 @@
 //! | [`Bilinear`] (four corners) | `[0, 1]²` | area | no |
 //! | [`Normal`] (μ, σ), [`StandardNormal`] | `ℝ` | length | no |
 //! | [`LogNormal`] (μ, σ) | `(0, ∞)` | length | no |
+//! | [`Logistic`] (μ, s) | `ℝ` | length | no |
+//! | [`TrimmedLogistic`] (s, a, b) | `[a, b]` | length | no |
 //! | [`PiecewiseConstant1D`] | `[min, max]` | length | yes |
 //! | [`PiecewiseLinear1D`] | `[min, max]` | length | yes |
 //! | [`IrregularPiecewiseLinear1D`] (nodes at any increasing positions) | `[x₀, xₙ]` | length | yes |
@@ -102,6 +104,7 @@ mod bilinear;
 mod error;
 mod math;
 mod reservoir;
+mod logistic;
 mod normal;
 
 #[cfg(feature = "alloc")]
@@ -122,6 +125,7 @@ pub use analytic::{Exponential, Linear, Tent, TruncatedExponential};
 pub use bilinear::Bilinear;
 pub use error::InversionError;
 pub use reservoir::WeightedReservoir;
+pub use logistic::{Logistic, TrimmedLogistic};
 pub use normal::{LogNormal, Normal, StandardNormal};
 
 #[cfg(feature = "alloc")]

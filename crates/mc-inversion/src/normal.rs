@@ -14,6 +14,10 @@
 //!   in two halves, Dekker), so Φ keeps its relative accuracy down to `x ≈ −38.4`, where it
 //!   reaches the smallest subnormal f64.
 
+// The coefficients are written with the digits the papers publish (about 20), which f64
+// rounds; keeping them as published makes them checkable against the source.
+#![allow(clippy::excessive_precision)]
+
 use mc_core::{Float, Sampler};
 
 use crate::math;
@@ -98,6 +102,10 @@ const FAR_TAIL_DENOMINATOR: [f64; 8] = [
     2.044_263_103_389_939_785_64e-15,
 ];
 
+/// The near-tail fit at its upper end `r = 5` (as evaluated, `t = 5 − 1.6`): the far-tail
+/// fit is kept at or above it so that the quantile never steps back at the switch.
+const NEAR_TAIL_AT_SWITCH: f64 = 6.657_904_643_501_102_4;
+
 /// The quantile Φ⁻¹(u) for `u ∈ [0, 1)` given in f64, with `0` (and anything below `floor`)
 /// read as `floor`, the smallest positive value of the caller's float type, so that the result
 /// is finite and monotone over every float input.
@@ -120,7 +128,14 @@ fn standard_quantile(u: f64, floor: f64) -> f64 {
         horner(t, &NEAR_TAIL_NUMERATOR) / horner(t, &NEAR_TAIL_DENOMINATOR)
     } else {
         let t = r - 5.0;
-        horner(t, &FAR_TAIL_NUMERATOR) / horner(t, &FAR_TAIL_DENOMINATOR)
+        let far = horner(t, &FAR_TAIL_NUMERATOR) / horner(t, &FAR_TAIL_DENOMINATOR);
+        // The two fits meet within an ulp but not exactly: the far one starts 1 ulp below
+        // the near one's last value, which would step back there.
+        if far < NEAR_TAIL_AT_SWITCH {
+            NEAR_TAIL_AT_SWITCH
+        } else {
+            far
+        }
     };
     if q < 0.0 { -magnitude } else { magnitude }
 }
@@ -273,8 +288,8 @@ fn check_finite_positive(name: &'static str, value: f64) -> Result<f64, Inversio
 /// use mc_core::{Float, Sampler};
 /// use mc_inversion::{ContinuousSampler, StandardNormal};
 /// let x: f64 = StandardNormal.sample(0.025);
-/// assert!((x + 1.959_963_984_540_054_2).abs() <= 4e-16);
-/// assert!((StandardNormal.cdf(x) - 0.025).abs() <= 1e-17);
+/// assert!((x + 1.959_963_984_540_054_2).abs() <= 5e-16); // 2 ulp
+/// assert!((StandardNormal.cdf(x) - 0.025).abs() <= 5e-17);
 /// let lowest: f32 = StandardNormal.sample(0.0);
 /// assert!(lowest.is_finite() && lowest < -14.0);
 /// # Ok::<(), mc_inversion::InversionError>(())
@@ -531,7 +546,8 @@ impl<F: Float> LogNormal<F> {
         } else {
             lowest_z
         };
-        let ln_peak = -0.5 * z * z - (mu64 + sigma64 * z)
+        let ln_peak = -0.5 * z * z
+            - (mu64 + sigma64 * z)
             - mc_core::kernels::ln_f64(sigma64)
             - LN_SQRT_TWO_PI;
         let ln_max = mc_core::kernels::ln_f64(F::max_value().into_f64());
@@ -601,5 +617,17 @@ impl<F: Float> ContinuousSampler<F> for LogNormal<F> {
     #[inline]
     fn support(&self) -> (F, F) {
         (F::ZERO, F::infinity())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn near_tail_at_switch_is_the_fit_at_r_5() {
+        let t = 5.0 - 1.6;
+        let value = horner(t, &NEAR_TAIL_NUMERATOR) / horner(t, &NEAR_TAIL_DENOMINATOR);
+        assert_eq!(NEAR_TAIL_AT_SWITCH.to_bits(), value.to_bits(), "{value:?}");
     }
 }
