@@ -13,6 +13,18 @@ fn two_pi_squared<F: Float>() -> F {
     F::from_f64(19.739_208_802_178_716)
 }
 
+/// √(x² + y²) scaled by max(|x|, |y|), so that sin θ down to the smallest subnormal does not
+/// underflow to 0 (f32 squares vanish below 10⁻²³).
+#[inline]
+fn hypot<F: Float>(x: F, y: F) -> F {
+    let m = x.abs().max(y.abs());
+    if m == F::ZERO {
+        return F::ZERO;
+    }
+    let (a, b) = (x / m, y / m);
+    m * kernels::sqrt(a * a + b * b)
+}
+
 /// A density over the lat-long square (u, v) ∈ [0,1)², φ = 2πu, θ = πv, converted to a density
 /// with respect to **solid angle**: p_ω = p_uv / (2π² sin θ), since dω = sin θ dθ dφ =
 /// 2π² sin θ du dv. A zero density stays 0; a positive one at sin θ = 0 (a pole) is +∞, the
@@ -138,8 +150,7 @@ impl<F: Float> LatLong<F> {
     pub fn uv(&self, w: F::Vec3) -> [F; 2] {
         let local = self.frame.to_local(w);
         let (x, y, z) = (local.x(), local.y(), local.z());
-        let rho = kernels::sqrt(x * x + y * y);
-        let theta = rho.atan2(z);
+        let theta = hypot(x, y).atan2(z);
         [
             clamp_uniform(phi_xy(x, y) * F::INV_TWO_PI),
             clamp_uniform(theta * F::INV_PI),
@@ -150,7 +161,7 @@ impl<F: Float> LatLong<F> {
     #[inline]
     pub fn direction_sin_theta(&self, w: F::Vec3) -> F {
         let local = self.frame.to_local(w);
-        let s = kernels::sqrt(local.x() * local.x() + local.y() * local.y());
+        let s = hypot(local.x(), local.y());
         if s > F::ONE { F::ONE } else { s }
     }
 }

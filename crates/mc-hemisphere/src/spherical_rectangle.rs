@@ -43,16 +43,15 @@ fn one_plus_eta<F: Float>(y: F, d: F) -> F {
     }
 }
 
-/// The Van Oosterom–Strackee denominator |p||q||r| + (p·q)|r| + (p·r)|q| + (q·r)|p|.
-#[inline]
-fn vos_denominator<F: Float>(p: F::Vec3, q: F::Vec3, r: F::Vec3) -> F {
-    let (lp, lq, lr) = (p.length(), q.length(), r.length());
-    lp * lq * lr + p.dot(q) * lr + p.dot(r) * lq + q.dot(r) * lp
-}
-
 /// The solid angle of the axis-aligned rectangle [x₀, x₀ + wx] × [y₀, y₀ + wy] at height h,
-/// as two triangles by Van Oosterom–Strackee; each triple product is h·wx·wy exactly (the
-/// edges are axis-aligned), so tiny rectangles keep their relative precision.
+/// by whichever of two exact decompositions rounds less for this rectangle:
+/// - two triangles by Van Oosterom–Strackee, each triple product h·wx·wy exactly (the edges
+///   are axis-aligned), so tiny and thin rectangles keep their relative precision; its
+///   rounding grows as ε|p||q||r|·T/(T² + D²) per triangle, large for a triangle that is
+///   nearly a great half-circle (the halves of a rectangle covering most of the hemisphere);
+/// - the four signed rectangles with a corner at the foot of the perpendicular,
+///   Ω = Σ ± atan(xy/(h√(x² + y² + h²))), whose rounding is ε Σ |terms|, small exactly when
+///   the rectangle is large and near the foot, where the first one is weak.
 #[inline]
 fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
     let (x1, y1) = (x0 + wx, y0 + wy);
@@ -61,9 +60,27 @@ fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
     let v11 = F::Vec3::new(x1, y1, h);
     let v01 = F::Vec3::new(x0, y1, h);
     let triple = h * wx * wy;
-    F::TWO
-        * (triple.atan2(vos_denominator(v00, v10, v11))
-            + triple.atan2(vos_denominator(v00, v11, v01)))
+    let (l00, l10, l11, l01) = (v00.length(), v10.length(), v11.length(), v01.length());
+    let d1 = l00 * l10 * l11 + v00.dot(v10) * l11 + v00.dot(v11) * l10 + v10.dot(v11) * l00;
+    let d2 = l00 * l11 * l01 + v00.dot(v11) * l01 + v00.dot(v01) * l11 + v11.dot(v01) * l00;
+    let by_triangles = F::TWO * (triple.atan2(d1) + triple.atan2(d2));
+    let triangle_rounding = l00 * l10 * l11 * triple / (triple * triple + d1 * d1)
+        + l00 * l11 * l01 * triple / (triple * triple + d2 * d2);
+    let foot = |x: F, y: F, l: F| (x * y).atan2(h * l);
+    let terms = [
+        foot(x1, y1, l11),
+        foot(x0, y1, l01),
+        foot(x1, y0, l10),
+        foot(x0, y0, l00),
+    ];
+    let foot_rounding = terms[0].abs() + terms[1].abs() + terms[2].abs() + terms[3].abs();
+    // The triangle bound carries a factor 4 (four products in D) against the foot sum's 1;
+    // a NaN estimate (0/0 for a degenerate triangle) keeps the triangles.
+    if foot_rounding < F::from_f64(8.0) * triangle_rounding {
+        (terms[0] - terms[1]) - (terms[2] - terms[3])
+    } else {
+        by_triangles
+    }
 }
 
 /// Uniform directions over the solid angle a rectangle subtends at the shading point (the
@@ -81,7 +98,10 @@ fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
 ///
 /// **What differs from pbrt-v4**, which falls back to area sampling below 10⁻³ sr while still
 /// reporting 1/Ω: nothing here forms the angle sum γ₀ + γ₁ + γ₂ + γ₃ − 2π. Ω is the sum of two
-/// Van Oosterom–Strackee triangles whose triple products are h·w_x·w_y exactly; η₁ − η₀ is
+/// Van Oosterom–Strackee triangles whose triple products are h·w_x·w_y exactly (or, for a
+/// rectangle near the foot of the perpendicular, where those triangles are nearly great
+/// half-circles, the four signed foot rectangles; the one with the smaller rounding bound is
+/// used); η₁ − η₀ is
 /// computed from the exact width (no cancellation for a thin rectangle); 1 − cos Θ is
 /// 2 sin²(Θ/2); 1 ± η and 1 ± σ come from forms without cancellation, and the coordinates are
 /// clamped to the rectangle against the last rounding. Coordinates are rescaled by the

@@ -50,7 +50,7 @@ fn clamp_unit_interval<F: Float>(s: F) -> F {
 /// origin (the vertices relative to the shading point), by Arvo's method ("Stratified Sampling
 /// of Spherical Triangles", 1995), reformulated so that it holds from 10⁻¹⁰ sr to nearly 2π.
 ///
-/// With unit vertices A, B, C (oriented so that det[A, B, C] > 0), Ω = 2·atan2(det[A,B,C],
+/// With unit vertices A, B, C (oriented so that det[A, B, C] > 0), Ω = 2·atan2(det[A, B, C],
 /// 4 − d_AB − d_AC − d_BC) with d_XY = 1 − X·Y (Van Oosterom–Strackee); u₀ picks the point
 /// C' = P/|P|, P = (1 − s)A + sC, whose sub-triangle ABC' has solid angle u₀Ω; u₁ then picks
 /// 1 − cos θ = u₁(1 − B·C') along the arc from B to C'.
@@ -70,7 +70,8 @@ fn clamp_unit_interval<F: Float>(s: F) -> F {
 ///   root of a difference; s is clamped to [0, 1] against rounding (NaN, only possible for a
 ///   configuration the constructor refuses, goes to 0).
 /// - 1 − B·C' = |C' − B|²/2 and the tangent C' − (C'·B)B = (C' − B) + (1 − B·C')B are
-///   computed from the difference C' − B, precise for tiny triangles. When C' is B's antipode
+///   computed from the difference C' − B, precise for tiny triangles; 1 + cos θ along the arc
+///   from |C' + B|²/2, precise when the arc is nearly a half circle. When C' is B's antipode
 ///   to the last bit (a triangle within rounding of a hemisphere) that tangent vanishes and the
 ///   tangent toward the pole of the great circle AC (inside the triangle) is used instead.
 ///
@@ -79,7 +80,7 @@ fn clamp_unit_interval<F: Float>(s: F) -> F {
 /// differences) ≥ −16ε, which every sample passes.
 ///
 /// **Inverse** (as pbrt-v4's `InvertSphericalTriangleSample`): s from the intersection of the
-/// great circle through B and w with AC, s = det[A,B,w]/(det[A,B,w] + det[B,C,w]); u₀ =
+/// great circle through B and w with AC, s = det[A, B, w]/(det[A, B, w] + det[B, C, w]); u₀ =
 /// Ω(ABP)/Ω by the formula above; u₁ = |w − B|²/|C' − B|². The round trip is within a few ε
 /// times 1/(angular size) of the triangle (the unit vectors themselves carry an absolute error
 /// of ε); see the tests for the measured worst cases.
@@ -268,9 +269,12 @@ impl<F: Float> Sampler<F> for SphericalTriangle<F> {
             self.fallback_tangent
         };
         let x = u[1] * d;
-        // 1 − cos θ = x, so sin θ = √(x(2 − x)) without a 1 − cos² cancellation; d ≤ 2
-        // mathematically, the safe root absorbs a rounding above.
-        let sin_theta = safe_sqrt(x * (F::TWO - x));
+        // 1 − cos θ = x and 1 + cos θ = 2 − x = (1 + B·C') + (1 − u₁)d, with 1 + B·C' =
+        // |C' + B|²/2 from the sum: sin θ = √(x(2 − x)) has no 1 − cos² cancellation at either
+        // end of the arc, even when C' is nearly B's antipode (2 − x formed directly would
+        // lose ε/(1 + B·C') there). The safe root absorbs a negative rounding.
+        let one_plus_cos = F::HALF * (c_prime + b).length_squared() + (F::ONE - u[1]) * d;
+        let sin_theta = safe_sqrt(x * one_plus_cos);
         let w = b * (F::ONE - x) + tangent * sin_theta;
         w * (F::ONE / w.length())
     }
