@@ -50,7 +50,8 @@ fn clamp_unit_interval<F: Float>(s: F) -> F {
 /// origin (the vertices relative to the shading point), by Arvo's method ("Stratified Sampling
 /// of Spherical Triangles", 1995), reformulated so that it holds from 10⁻¹⁰ sr to nearly 2π.
 ///
-/// With unit vertices A, B, C (oriented so that det[A, B, C] > 0), Ω = 2·atan2(det[A, B, C],
+/// With unit vertices A, B, C (oriented so that det[A, B, C] > 0, and labelled so that AC is
+/// the shortest edge), Ω = 2·atan2(det[A, B, C],
 /// 4 − d_AB − d_AC − d_BC) with d_XY = 1 − X·Y (Van Oosterom–Strackee); u₀ picks the point
 /// C' = P/|P|, P = (1 − s)A + sC, whose sub-triangle ABC' has solid angle u₀Ω; u₁ then picks
 /// 1 − cos θ = u₁(1 − B·C') along the arc from B to C'.
@@ -127,8 +128,9 @@ pub struct SphericalTriangle<F: Float> {
 impl<F: Float> SphericalTriangle<F> {
     /// The triangle with vertices a, b, c, given relative to the shading point (the origin);
     /// their lengths do not matter, only their directions. The vertices are kept in the order
-    /// given when det[a, b, c] > 0, and as (c, b, a) otherwise (see
-    /// [`SphericalTriangle::vertices`]); the distribution is the same either way.
+    /// given when det[a, b, c] > 0, and as (c, b, a) otherwise, then rotated so that the edge
+    /// AC is the shortest (see [`SphericalTriangle::vertices`]); the distribution is the same
+    /// whatever the order.
     ///
     /// # Errors
     /// [`WarpError::NonFiniteVector`] for a NaN or infinite coordinate;
@@ -163,8 +165,19 @@ impl<F: Float> SphericalTriangle<F> {
             return Err(WarpError::DegenerateTriangle { measure: 0.0 });
         }
         let d_ab = one_minus_cos_between(sa, sb);
-        let d_ac = one_minus_cos_between(sa, sc);
         let d_bc = one_minus_cos_between(sb, sc);
+        let d_ca = one_minus_cos_between(sc, sa);
+        // Rotate the labels (keeping the orientation) so that AC is the shortest edge: the
+        // chord P = (1 − s)A + sC then stays at least cos 60° = ½ away from the origin (the
+        // edges of a triangle of Ω < 2π sum to less than 2π, so the shortest is below 120°),
+        // whereas for A and C nearly antipodal C' = P/|P| would amplify rounding by 1/|P|.
+        let (sa, sb, sc, la, lb, lc, d_ab, d_ac, d_bc) = if d_ca <= d_ab && d_ca <= d_bc {
+            (sa, sb, sc, la, lb, lc, d_ab, d_ca, d_bc)
+        } else if d_ab <= d_bc {
+            (sb, sc, sa, lb, lc, la, d_bc, d_ab, d_ca)
+        } else {
+            (sc, sa, sb, lc, la, lb, d_ca, d_bc, d_ab)
+        };
         let solid_angle = F::TWO * triple.atan2(F::from_f64(4.0) - d_ab - d_ac - d_bc);
         let density = F::ONE / solid_angle;
         if !(solid_angle > F::ZERO && density.is_finite()) {
@@ -197,8 +210,9 @@ impl<F: Float> SphericalTriangle<F> {
     }
 
     /// The unit vertex directions (A, B, C) in the positively oriented order the sampler uses:
-    /// (a, b, c) normalized if det[a, b, c] > 0, else (c, b, a). B is the pole of the second
-    /// coordinate (u₁ = 0 maps to B).
+    /// (a, b, c) normalized if det[a, b, c] > 0, else (c, b, a), rotated cyclically so that
+    /// AC is the shortest edge. B is the pole of the second coordinate (u₁ = 0 maps to B) and
+    /// u₀ = 0 is the edge BA.
     #[inline]
     pub fn vertices(&self) -> [F::Vec3; 3] {
         self.vertices

@@ -1,23 +1,27 @@
 //! Uniform points on a triangle: barycentrics from the square by the low-distortion map of
 //! Heitz (2019), and the same map onto a triangle in space.
 
-use mc_core::{Float, Sampler, Vector3};
+use mc_core::{Float, Sampler, Vector3, kernels};
 
 use crate::clamp_uniform;
 use crate::error::WarpError;
 
 /// Barycentrics of the low-distortion map, with b₂ taken from the uniform it equals.
+///
+/// Case u₀ < u₁: (b₀, b₁) = (u₀/2, u₁ − u₀/2), so b₀ + b₁ = u₁ and b₂ = 1 − u₁ (exact for
+/// u₁ ≥ ½, and never the sum of two rounded barycentrics). Otherwise the roles swap. Which case
+/// holds is as random as u, so it is chosen arithmetically ([`kernels::blend`] of finite
+/// values, bit for bit the two branches), not by a branch the CPU would mispredict.
 #[inline]
 fn heitz_sample<F: Float>(u: [F; 2]) -> [F; 3] {
-    // Case u₀ < u₁: (b₀, b₁) = (u₀/2, u₁ − u₀/2), so b₀ + b₁ = u₁ and b₂ = 1 − u₁ (exact for
-    // u₁ ≥ ½, and never the sum of two rounded barycentrics). Otherwise the roles swap.
-    if u[0] < u[1] {
-        let b0 = F::HALF * u[0];
-        [b0, u[1] - b0, F::ONE - u[1]]
-    } else {
-        let b1 = F::HALF * u[1];
-        [u[0] - b1, b1, F::ONE - u[0]]
-    }
+    // 1 when u₀ < u₁ (u₀ − u₁ < 0); u₀ = u₁ gives +0, the second case.
+    let first = kernels::sign_bit_as_unit(u[0] - u[1]);
+    let half_smaller = F::HALF * kernels::blend(first, u[0], u[1]);
+    [
+        kernels::blend(first, half_smaller, u[0] - half_smaller),
+        kernels::blend(first, u[1] - half_smaller, half_smaller),
+        F::ONE - kernels::blend(first, u[1], u[0]),
+    ]
 }
 
 /// The inverse of [`heitz_sample`]: b₁ > b₀ came from u₀ < u₁.

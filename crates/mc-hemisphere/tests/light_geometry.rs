@@ -201,6 +201,15 @@ fn triangle_cases() -> Vec<TriangleCase> {
             jacobian: (1e-2, 1e-5),
         },
         TriangleCase {
+            // Two vertices 1e-3 rad from antipodal, the third at the pole: Ω = π − atan(1e-3).
+            // The edge between the near-antipodes is itself ill-conditioned (an ε change of a
+            // unit vector tilts its plane by ε/1e-3), so round trips lose that factor.
+            name: "lune: two vertices 1e-3 rad from antipodal",
+            vertices: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 1e-3, 0.0]],
+            round_trip_eps: [1e4, 1e4],
+            jacobian: (1e-6, 1e-4),
+        },
+        TriangleCase {
             name: "touching the horizon",
             vertices: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-0.3, -0.3, 1e-3]],
             round_trip_eps: [1e4, 1e4],
@@ -309,7 +318,9 @@ fn spherical_triangle_solid_angle_matches_quadrature() {
         // Independent of the formula: the fixed-grid quadrature over the planar triangle, or,
         // for the triangles nearly covering the hemisphere (an integrand peaked in a 1e-4-wide
         // spot), the sum of the three sub-triangles that the pole (inside) forms with the edges.
-        let q = if case.name.contains("2π") || case.name.contains("horizon") {
+        let q = if case.name.starts_with("lune") {
+            core::f64::consts::PI - 1e-3f64.atan()
+        } else if case.name.contains("2π") || case.name.contains("horizon") {
             let z = DVec3::Z;
             [(a, b), (b, c), (c, a)]
                 .iter()
@@ -325,7 +336,11 @@ fn spherical_triangle_solid_angle_matches_quadrature() {
         let rel = (q - tri.solid_angle()).abs() / tri.solid_angle();
         // The quadrature itself is the weak part for the grazing cases (an integrand peaked at
         // the vertex nearest the horizon).
-        let tol = if case.name.contains("2π") || case.name.contains("horizon") {
+        // The lune's Ω is itself conditioned like ε/1e-3 (tilting the plane of the long edge
+        // by ε/1e-3 changes the lune's angle by as much).
+        let tol = if case.name.starts_with("lune") {
+            1e-12
+        } else if case.name.contains("2π") || case.name.contains("horizon") {
             1e-14
         } else {
             1e-9
@@ -426,10 +441,22 @@ fn random_spherical_triangles_stay_inside() {
         if let Ok(t32) =
             SphericalTriangle::<f32>::new(v::<f32>(p[0]), v::<f32>(p[1]), v::<f32>(p[2]))
         {
+            // Judged in f64 against the f32 vertices.
+            let [da, db, dc] = p.map(|q| f64v::<f32>(v::<f32>(q)).normalize());
             for _ in 0..16 {
                 let u = [rng.uniform::<f32>(), rng.uniform::<f32>()];
                 let w = t32.sample(u);
                 assert!(w.is_finite() && (w.length() - 1.0).abs() <= 4.0 * f32::EPSILON);
+                let dw = f64v::<f32>(w);
+                let s = [
+                    side(da, db, dc, dw),
+                    side(db, dc, da, dw),
+                    side(dc, da, db, dw),
+                ];
+                assert!(
+                    s.iter().all(|&x| x >= -32.0 * eps::<f32>()),
+                    "{p:?} {u:?} {s:?}"
+                );
                 assert_eq!(t32.pdf(w), t32.density(), "{p:?} {u:?}");
             }
         }
@@ -740,6 +767,76 @@ fn spherical_rectangle_typed_errors() {
     .unwrap();
     assert!((huge.solid_angle() - 4.0 * 0.2f32.asin()).abs() <= 1e-6);
     assert!((small.solid_angle() - 4.0 * 0.2f32.asin()).abs() <= 1e-6);
+}
+
+#[test]
+fn random_spherical_rectangles_stay_inside() {
+    // 300 random rectangles: any orientation, distance 10^±3, edges from 10⁻⁴ to 10² times the
+    // distance (so from about 10⁻⁸ sr to nearly 2π, head-on to grazing); 32 samples each in
+    // f64 and 16 in f32, judged in f64 on the hit point.
+    let mut rng = Hash(0x5eed_0015);
+    let mut made = [0usize; 2];
+    for _ in 0..300 {
+        let dir =
+            |rng: &mut Hash| EqualAreaSphere.sample([rng.uniform::<f64>(), rng.uniform::<f64>()]);
+        let distance = 10f64.powf(6.0 * rng.uniform::<f64>() - 3.0);
+        let corner = dir(&mut rng) * distance;
+        let frame = Frame::<f64>::from_normal(dir(&mut rng));
+        let lx = distance * 10f64.powf(6.0 * rng.uniform::<f64>() - 4.0);
+        let ly = distance * 10f64.powf(6.0 * rng.uniform::<f64>() - 4.0);
+        let (ex, ey) = (frame.tangent * lx, frame.bitangent * ly);
+        let check = |w: DVec3, s: DVec3, ex: DVec3, ey: DVec3, e: f64| {
+            let n = ex.cross(ey).normalize();
+            let t = s.dot(n) / w.dot(n);
+            assert!(t > 0.0);
+            let p = w * t - s;
+            let (a, b) = (
+                p.dot(ex) / ex.length_squared(),
+                p.dot(ey) / ey.length_squared(),
+            );
+            let slack = 32.0 * e * t * t / s.dot(n).abs();
+            assert!(
+                a >= -slack / ex.length()
+                    && a <= 1.0 + slack / ex.length()
+                    && b >= -slack / ey.length()
+                    && b <= 1.0 + slack / ey.length(),
+                "{s:?} {ex:?} {ey:?}: hits ({a}, {b})"
+            );
+        };
+        if let Ok(r) = SphericalRectangle::<f64>::new(corner, ex, ey) {
+            made[1] += 1;
+            for _ in 0..32 {
+                let u = [rng.uniform::<f64>(), rng.uniform::<f64>()];
+                let w = r.sample(u);
+                assert!(w.is_finite() && (w.length() - 1.0).abs() <= 4.0 * f64::EPSILON);
+                check(w, corner, ex, ey, f64::EPSILON);
+                assert_eq!(r.pdf(w), r.density(), "{corner:?} {ex:?} {ey:?} {u:?}");
+            }
+        }
+        let (c32, ex32, ey32) = (
+            v::<f32>(corner.to_array()),
+            v::<f32>(ex.to_array()),
+            v::<f32>(ey.to_array()),
+        );
+        if let Ok(r) = SphericalRectangle::<f32>::new(c32, ex32, ey32) {
+            made[0] += 1;
+            for _ in 0..16 {
+                let u = [rng.uniform::<f32>(), rng.uniform::<f32>()];
+                let w = r.sample(u);
+                assert!(w.is_finite() && (w.length() - 1.0).abs() <= 4.0 * f32::EPSILON);
+                check(
+                    f64v::<f32>(w),
+                    f64v::<f32>(c32),
+                    f64v::<f32>(ex32),
+                    f64v::<f32>(ey32),
+                    eps::<f32>(),
+                );
+                assert_eq!(r.pdf(w), r.density(), "{corner:?} {ex:?} {ey:?} {u:?}");
+            }
+        }
+    }
+    // Only a shading point on (or within rounding of) the plane may be refused.
+    assert!(made[1] >= 295 && made[0] >= 290, "{made:?}");
 }
 
 // ------------------------------------------------------------------------------------------
