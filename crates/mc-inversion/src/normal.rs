@@ -41,15 +41,17 @@ fn horner<const N: usize>(x: f64, c: &[f64; N]) -> f64 {
 }
 
 // AS 241 (PPND16), coefficients in ascending powers.
-const CENTRAL_NUMERATOR: [f64; 8] = [
-    3.387_132_872_796_366_608,
-    1.331_416_678_917_843_774_5e2,
-    1.971_590_950_306_551_442_7e3,
-    1.373_169_376_550_946_112_5e4,
-    4.592_195_393_154_987_145_7e4,
-    6.726_577_092_700_870_085_3e4,
-    3.343_057_558_358_812_810_5e4,
-    2.509_080_928_730_122_672_7e3,
+/// AS 241's central numerator `A` minus `SQRT_TWO_PI·CENTRAL_DENOMINATOR`, each coefficient
+/// formed exactly (at 50 digits) and rounded once (`A` itself is in the tests).
+const CENTRAL_NUMERATOR_OFFSET: [f64; 8] = [
+    0.880_504_598_165_365_9,
+    27.077_876_761_339_54,
+    249.068_567_367_893_73,
+    210.449_499_304_128_58,
+    -7_253.142_677_013_096,
+    -31_264.512_101_752_836,
+    -38_582.563_025_870_66,
+    -10_591.799_914_467_878,
 ];
 const CENTRAL_DENOMINATOR: [f64; 8] = [
     1.0,
@@ -112,12 +114,19 @@ const NEAR_TAIL_AT_SWITCH: f64 = 6.657_904_643_501_102_4;
 ///
 /// For `u ≥ ½` the tail is evaluated at `1 − u`, which is exact there, so
 /// `Φ⁻¹(1 − u) = −Φ⁻¹(u)` holds bit for bit wherever `1 − u` is exact.
+///
+/// With `refine` (the f64 samplers), the tails (`min(u, 1 − u) < 0.075`) take one Newton step
+/// on Φ ([`tail_newton_step`]), which brings them from AS 241's 4 ulps to about 1; the f32
+/// samplers round the unrefined value, which is already within 2⁻³⁰ relative.
 #[inline]
-fn standard_quantile(u: f64, floor: f64) -> f64 {
+fn standard_quantile(u: f64, floor: f64, refine: bool) -> f64 {
     let q = u - 0.5;
     if q.abs() <= 0.425 {
         let r = 0.180_625 - q * q;
-        return q * horner(r, &CENTRAL_NUMERATOR) / horner(r, &CENTRAL_DENOMINATOR);
+        // q·A(r)/B(r) = q·√(2π) + q·(A − √(2π)·B)(r)/B(r): the second term is at most 26% of
+        // the result, so its few ulps of rounding shrink to a fraction of one.
+        let offset = horner(r, &CENTRAL_NUMERATOR_OFFSET) / horner(r, &CENTRAL_DENOMINATOR);
+        return q * SQRT_TWO_PI + q * offset;
     }
     // Exact: 1 − u for u ≥ ½ by Sterbenz's lemma.
     let tail = if q < 0.0 { u } else { 1.0 - u };
@@ -136,6 +145,11 @@ fn standard_quantile(u: f64, floor: f64) -> f64 {
         } else {
             far
         }
+    };
+    let magnitude = if refine {
+        magnitude + tail_newton_step(magnitude, tail)
+    } else {
+        magnitude
     };
     if q < 0.0 { -magnitude } else { magnitude }
 }
@@ -160,13 +174,57 @@ fn gaussian(x: f64) -> f64 {
     if !(x.abs() < 40.0) {
         return 0.0;
     }
+    let (p, e) = exact_square(x);
+    let g = math::exp(-0.5 * p);
+    g - g * (0.5 * e)
+}
+
+/// `(p, e)` with `p = fl(x²)` and `p + e = x²` exactly (Veltkamp's split of `x` into two
+/// 26-bit halves, Dekker's product), for `|x| < 2⁵⁰⁰`.
+#[inline(always)]
+fn exact_square(x: f64) -> (f64, f64) {
     let scaled = x * 134_217_729.0;
     let high = scaled - (scaled - x);
     let low = x - high;
     let p = x * x;
     let e = ((high * high - p) + 2.0 * high * low) + low * low;
-    let g = math::exp(-0.5 * p);
-    g - g * (0.5 * e)
+    (p, e)
+}
+
+/// √(2π).
+const SQRT_TWO_PI: f64 = 2.506_628_274_631_000_5;
+
+/// The Newton correction `d = (Φ(−m) − w)/φ(m)` for a tail quantile estimate `−m` of `w`
+/// (`m ≥ 1.4`, `0 < w < 0.075`), so that `−(m + d)` is the refined quantile.
+///
+/// With `Φ(−m) = e^(−m²/2)·M(m)` (Cody's ratio, [`tail_factor`]), `d = √(2π)·(M(m) − w·e^(m²/2))`:
+/// both terms are normal numbers even where `w` and `Φ(−m)` are subnormal, and `e^(m²/2)` is
+/// formed from the exact square (split as two factors `e^(p/4)` where `e^(p/2)` would
+/// overflow). The difference cancels to `d`, which inherits an absolute error of a few
+/// `ε·M(m) ≈ ε/m`: below an ulp of `m` from `m ≈ 2` on.
+#[inline]
+fn tail_newton_step(m: f64, w: f64) -> f64 {
+    let (p, e) = exact_square(m);
+    let correction = 1.0 + 0.5 * e;
+    let scaled = if p < 1400.0 {
+        w * math::exp(0.5 * p)
+    } else {
+        let half = math::exp(0.25 * p);
+        (w * half) * half
+    };
+    SQRT_TWO_PI * (tail_factor(m) - scaled * correction)
+}
+
+/// Cody's `M(y) = Φ(−y)·e^(y²/2)` for `y > 0.674 48975` (finite for every such `y`).
+#[inline]
+fn tail_factor(y: f64) -> f64 {
+    if y <= 5.656_854_249_492_380_5 {
+        horner(y, &CDF_NEAR_NUMERATOR) / horner(y, &CDF_NEAR_DENOMINATOR)
+    } else {
+        let t = 1.0 / (y * y);
+        let correction = t * horner(t, &CDF_FAR_NUMERATOR) / horner(t, &CDF_FAR_DENOMINATOR);
+        (INV_SQRT_TWO_PI - correction) / y
+    }
 }
 
 /// The standard normal density φ(x) = e^(−x²/2)/√(2π).
@@ -245,15 +303,8 @@ fn standard_cdf(x: f64) -> f64 {
         let t = x * x;
         return 0.5 + x * horner(t, &CDF_CENTRAL_NUMERATOR) / horner(t, &CDF_CENTRAL_DENOMINATOR);
     }
-    let lower = if y <= 5.656_854_249_492_380_5 {
-        gaussian(y) * horner(y, &CDF_NEAR_NUMERATOR) / horner(y, &CDF_NEAR_DENOMINATOR)
-    } else if y < 40.0 {
-        let t = 1.0 / (y * y);
-        let correction = t * horner(t, &CDF_FAR_NUMERATOR) / horner(t, &CDF_FAR_DENOMINATOR);
-        gaussian(y) * ((INV_SQRT_TWO_PI - correction) / y)
-    } else {
-        0.0
-    };
+    // gaussian(y) is 0 from y = 40 on.
+    let lower = gaussian(y) * tail_factor(y);
     if x < 0.0 { lower } else { 1.0 - lower }
 }
 
@@ -303,7 +354,11 @@ impl<F: Float> Sampler<F> for StandardNormal {
 
     #[inline]
     fn sample(&self, u: F) -> F {
-        F::from_f64(standard_quantile(u.into_f64(), smallest_uniform::<F>()))
+        F::from_f64(standard_quantile(
+            u.into_f64(),
+            smallest_uniform::<F>(),
+            F::MANTISSA_DIGITS > 24,
+        ))
     }
 
     #[inline]
@@ -352,9 +407,16 @@ impl<F: Float> ContinuousSampler<F> for StandardNormal {
 /// samples, which only uniforms below about 10⁻³⁰⁰ reach. [`Normal::ln_pdf`] has no such limit.
 ///
 /// **Accuracy** (measured against 60-digit references, `tests/normal_family.rs`): the f64
-/// quantile is within a few ulps over `u ∈ [2⁻¹⁰⁷⁴, 1)`, the f32 one within 1 ulp of the
-/// correctly rounded value; the cdf keeps its relative accuracy in the lower tail down to
-/// `z ≈ −38.4`.
+/// quantile Φ⁻¹ is within 0.97 ulp in the tails (`min(u, 1 − u) < 0.075`: AS 241 plus one
+/// Newton step on Φ) and 2.1 ulps in the centre (AS 241 as `q·√(2π) + q·δ(r)`), over
+/// `u ∈ [2⁻¹⁰⁷⁴, 1)`; the f32 one (the unrefined f64 value, rounded once) was correctly
+/// rounded at every reference point and is within 1 ulp. Φ is within 2.3 ulps, relative,
+/// down to `z ≈ −38.4`. The sample `μ + σ·Φ⁻¹(u)` adds the rounding of the product and sum.
+///
+/// **Monotonicity.** f32: non-decreasing over adjacent floats (the f64 noise is far below an
+/// f32 ulp). f64: non-decreasing over adjacent floats in the tails; in the centre the
+/// rational's rounding noise (up to 2 ulps) can exceed what the quantile moves per input step,
+/// so adjacent inputs there may step back by an ulp or two (measured: 2 for Φ⁻¹).
 ///
 /// ```
 /// use mc_core::{Float, Sampler};
@@ -461,7 +523,11 @@ impl<F: Float> Sampler<F> for Normal<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
-        let z = standard_quantile(u.into_f64(), smallest_uniform::<F>());
+        let z = standard_quantile(
+            u.into_f64(),
+            smallest_uniform::<F>(),
+            F::MANTISSA_DIGITS > 24,
+        );
         F::from_f64(self.mean + self.sigma * z)
     }
 
@@ -540,7 +606,7 @@ impl<F: Float> LogNormal<F> {
         let lowest = log_normal.sample(F::ZERO);
         let highest = log_normal.sample(F::ONE_MINUS_EPSILON);
         // ln p at z is −z²/2 − (μ + σz) − ln(σ√(2π)), largest at z = −σ or at the lowest z.
-        let lowest_z = standard_quantile(0.0, smallest_uniform::<F>());
+        let lowest_z = standard_quantile(0.0, smallest_uniform::<F>(), false);
         let z = if -sigma64 > lowest_z {
             -sigma64
         } else {
@@ -579,7 +645,11 @@ impl<F: Float> Sampler<F> for LogNormal<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
-        let z = standard_quantile(u.into_f64(), smallest_uniform::<F>());
+        let z = standard_quantile(
+            u.into_f64(),
+            smallest_uniform::<F>(),
+            F::MANTISSA_DIGITS > 24,
+        );
         F::from_f64(math::exp(self.mu + self.sigma * z))
     }
 
@@ -623,6 +693,38 @@ impl<F: Float> ContinuousSampler<F> for LogNormal<F> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// AS 241's central numerator, as published.
+    const CENTRAL_NUMERATOR: [f64; 8] = [
+        3.387_132_872_796_366_608,
+        1.331_416_678_917_843_774_5e2,
+        1.971_590_950_306_551_442_7e3,
+        1.373_169_376_550_946_112_5e4,
+        4.592_195_393_154_987_145_7e4,
+        6.726_577_092_700_870_085_3e4,
+        3.343_057_558_358_812_810_5e4,
+        2.509_080_928_730_122_672_7e3,
+    ];
+
+    #[test]
+    fn central_offset_is_the_published_numerator_minus_root_two_pi() {
+        for (i, &offset) in CENTRAL_NUMERATOR_OFFSET.iter().enumerate() {
+            let direct = CENTRAL_NUMERATOR[i] - SQRT_TWO_PI * CENTRAL_DENOMINATOR[i];
+            let scale = CENTRAL_NUMERATOR[i].abs() + (SQRT_TWO_PI * CENTRAL_DENOMINATOR[i]).abs();
+            assert!((offset - direct).abs() <= 2.0 * f64::EPSILON * scale, "{i}");
+        }
+        for k in 0..=100 {
+            // A q that 0.5 + q represents exactly.
+            let q = (0.5 + 0.425 * f64::from(k) / 100.0) - 0.5;
+            let r = 0.180_625 - q * q;
+            let published = q * horner(r, &CENTRAL_NUMERATOR) / horner(r, &CENTRAL_DENOMINATOR);
+            let ours = standard_quantile(0.5 + q, 5e-324, true);
+            assert!(
+                (ours - published).abs() <= 8.0 * f64::EPSILON * published.abs(),
+                "{q}"
+            );
+        }
+    }
 
     #[test]
     fn near_tail_at_switch_is_the_fit_at_r_5() {
