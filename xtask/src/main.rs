@@ -7,6 +7,8 @@
 //!   Sample counts (`--quick` / full): KS 2·10⁵ / 2·10⁶; χ² 10⁶ / 10⁷; the 1/1.01 cosine
 //!   mutant 4·10⁶ / 10⁷; second-level 100 seeds × 10⁴ / 500 × 5·10⁴; randomized QMC 2·10⁴ /
 //!   2·10⁵ seeds. `--samples N` overrides the KS and χ² counts.
+//! - `cargo xtask generate sobol-directions`: regenerates `crates/mc-qmc/src/joe_kuo.rs` from
+//!   the Joe–Kuo data file (see [`generate`]).
 //! - `cargo xtask sample <SAMPLER> ...`: samples for outside tools (see [`sample`]).
 //! - `cargo xtask stress ...`: exhaustive and edge sweeps (see [`stress`]).
 //! - `cargo xtask bench [--quick] [--smoke] ...`: run time against error (see [`mod@bench`]).
@@ -20,6 +22,7 @@
 mod bench;
 mod catalogue;
 mod estimators;
+mod generate;
 mod registry;
 mod sample;
 mod stress;
@@ -27,7 +30,7 @@ mod suite;
 
 use std::time::Instant;
 
-const USAGE: &str = "usage: cargo xtask validate [--quick] [--seed S] [--filter NAME] [--samples N] [--out DIR]\n       cargo xtask sample <SAMPLER> [--PARAM VALUE]... [--precision f32|f64] [--n N] [--seed S] [--u-from-stdin] [--pdf]\n       cargo xtask sample --list\n       cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc|kernels] [--threads N]\n       cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]\n       cargo xtask bench --peers [--quick] [--only BENCH[,BENCH...]] [--no-run] [--criterion-dir DIR] [--out DIR]";
+const USAGE: &str = "usage: cargo xtask validate [--quick] [--seed S] [--filter NAME] [--samples N] [--out DIR]\n       cargo xtask sample <SAMPLER> [--PARAM VALUE]... [--precision f32|f64] [--n N] [--seed S] [--u-from-stdin] [--pdf]\n       cargo xtask sample --list\n       cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc|kernels] [--threads N]\n       cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]\n       cargo xtask bench --peers [--quick] [--only BENCH[,BENCH...]] [--no-run] [--criterion-dir DIR] [--out DIR]\n       cargo xtask generate sobol-directions";
 
 struct ValidateOptions {
     quick: bool,
@@ -153,6 +156,7 @@ fn main() {
         Some("sample") => sample::main(&args[1..]),
         Some("stress") => i32::from(stress::run(&args[1..]) != std::process::ExitCode::SUCCESS),
         Some("bench") => bench::main(&args[1..]),
+        Some("generate") => generate::main(&args[1..]),
         _ => {
             eprintln!("{USAGE}");
             2

@@ -44,6 +44,9 @@
 //! assert!((kernels::ln_1p(-0.5f64) + core::f64::consts::LN_2).abs() <= 1.2e-16);
 //! assert!((kernels::exp(1.0f32) - core::f32::consts::E).abs() <= 2.4e-7);
 //! ```
+//!
+//! (Over 600 lines: each kernel's polynomial, its reduction and its special cases are adjacent
+//! to the error analysis in its doc comment, in both precisions.)
 
 use crate::Float;
 

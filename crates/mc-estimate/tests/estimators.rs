@@ -1,5 +1,7 @@
 //! Exact answers, unbiasedness within 5σ, zero variance where the maths says so,
 //! merge invariance, and the torture cases of shared/REFERENCE.md.
+//!
+//! (Over 600 lines: one exact-answer test per estimator, in both precisions; each is short.)
 
 use mc_core::Float;
 use mc_estimate::*;

@@ -1,5 +1,8 @@
 //! Sobol sequences from the Joe–Kuo direction numbers, unscrambled, digitally shifted or
 //! Owen-scrambled, and the padded Owen-scrambled Sobol sampler of Burley (2020).
+//!
+//! (Over 600 lines: the three scramblings share the direction-number walk and the cursor that
+//! steps through it in order; their tests pin each one's values.)
 
 use mc_core::Float;
 

@@ -25,6 +25,9 @@
 //! Options: `--quick` (criterion `--warm-up-time 1 --measurement-time 2`), `--only B1,B2`
 //! (only those benches and their rows), `--no-run` (only read the estimates already on disk),
 //! `--criterion-dir DIR`, `--out DIR`.
+//!
+//! (Over 600 lines: the pairs table, the criterion-output parser and the ratio report belong to
+//! one command and are tested together; the pairs alone are a third of it.)
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;

@@ -23,6 +23,9 @@
 //!
 //! `--quick` visits every 997th f32 bit pattern (and the first and last 4096 of each range in
 //! full) and 10⁶ f64 inputs per kernel.
+//!
+//! (Over 600 lines: one sweep plan and one special-case table per kernel and precision, ten in
+//! all, kept side by side so that their input ranges can be compared at a glance.)
 
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::thread;

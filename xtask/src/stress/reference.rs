@@ -22,6 +22,10 @@
 //! by the same series without the table reduction (longer, since the argument is larger).
 //! Results that can be far outside f64's range or subnormal are returned as a [`Scaled`]
 //! value, a double-double times a power of two, so that no precision is lost there.
+//!
+//! (Over 600 lines: double-double arithmetic and five reference functions with their tests;
+//! splitting the functions from the arithmetic they are checked with would hide the error
+//! analysis that ties them.)
 
 /// `hi + lo`, with `|lo| ≤ ulp(hi)/2`.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -14,6 +14,9 @@
 //! - the distance in ulps of `x` from an f64 reference computed independently of the crate
 //!   (different algebraic forms where the crate's would lose digits, a Newton polish where
 //!   the inverse is a root).
+//!
+//! (About 600 lines: the range walker, the sweep statistics and the f64 reference of each
+//! swept sampler.)
 
 use std::thread;
 
