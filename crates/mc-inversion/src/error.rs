@@ -88,6 +88,21 @@ pub enum InversionError {
         /// This position, widened to f64.
         value: f64,
     },
+    /// A conditional parameter's tabulated value is NaN or infinite, or not above the one
+    /// before it: each axis's values must be finite and strictly increasing.
+    InvalidConditionalParameter {
+        /// Which parameter axis.
+        axis: usize,
+        /// Which value on it.
+        index: usize,
+        /// The value, widened to f64.
+        value: f64,
+    },
+    /// Every entry of one slice of a conditional table is zero: that slice has no density.
+    ZeroSlice {
+        /// The slice (slice-major index).
+        slice: usize,
+    },
     /// A reservoir was offered a negative, NaN or infinite weight.
     InvalidWeight {
         /// The item's position in the stream (the number of items offered before it).
@@ -148,6 +163,13 @@ impl fmt::Display for InversionError {
                 f,
                 "position {index} is {value}, not above the previous {previous}: positions must strictly increase"
             ),
+            Self::InvalidConditionalParameter { axis, index, value } => write!(
+                f,
+                "value {index} of conditional parameter {axis} is {value}: each axis's values must be finite and strictly increasing"
+            ),
+            Self::ZeroSlice { slice } => {
+                write!(f, "every entry of slice {slice} is zero: it has no density")
+            }
             Self::InvalidWeight { index, value } => write!(
                 f,
                 "item {index} has weight {value}: weights must be finite and non-negative"
@@ -159,6 +181,7 @@ impl fmt::Display for InversionError {
 impl core::error::Error for InversionError {}
 
 /// The integral h·Σv, or a typed error when f64 cannot hold it.
+#[cfg(feature = "alloc")]
 pub(crate) fn checked_integral(integral: f64) -> Result<f64, InversionError> {
     if integral > 0.0 && integral.is_finite() {
         Ok(integral)

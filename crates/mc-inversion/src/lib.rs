@@ -17,6 +17,7 @@
 //! | [`IrregularPiecewiseLinear1D`] (nodes at any increasing positions) | `[x₀, xₙ]` | length | yes |
 //! | [`PiecewiseConstant2D`] | rectangle | area | yes |
 //! | [`PiecewiseBilinear2D`] (grid of nodes) | rectangle | area | yes |
+//! | [`ConditionalBilinear2D`] (slices over 1–3 parameters, interpolated) | rectangle | area | yes |
 //! | [`AliasTable`] | `0..n` | counting | yes |
 //! | [`WeightedReservoir`] (streaming, mergeable) | the items offered | counting | no |
 //!
@@ -131,7 +132,7 @@ pub use normal::{LogNormal, Normal, StandardNormal};
 #[cfg(feature = "alloc")]
 pub use alias::AliasTable;
 #[cfg(feature = "alloc")]
-pub use bilinear::PiecewiseBilinear2D;
+pub use bilinear::{BilinearSlice, ConditionalBilinear2D, PiecewiseBilinear2D};
 #[cfg(feature = "alloc")]
 pub use irregular::IrregularPiecewiseLinear1D;
 #[cfg(feature = "alloc")]

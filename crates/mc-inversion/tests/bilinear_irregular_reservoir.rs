@@ -13,8 +13,8 @@ mod common;
 use common::{Case, check_point, integrate_pdf, spacing, uniform_grid};
 use mc_core::{Float, Sampler, Vector2};
 use mc_inversion::{
-    Bilinear, InversionError, IrregularPiecewiseLinear1D, PiecewiseBilinear2D, PiecewiseLinear1D,
-    WeightedReservoir,
+    Bilinear, ConditionalBilinear2D, InversionError, IrregularPiecewiseLinear1D,
+    PiecewiseBilinear2D, PiecewiseLinear1D, WeightedReservoir,
 };
 use mc_rng::Pcg32;
 
@@ -749,11 +749,12 @@ fn domain_of<F: Float>(t: &Table) -> ([f64; 2], [f64; 2]) {
 
 /// The exact marginal of y: along y = const the pdf is linear between node columns, so the
 /// trapezoid rule over the columns is exact.
-fn table_marginal<F: Float>(
-    s: &PiecewiseBilinear2D<F>,
+fn table_marginal<F: Float, S: Sampler<F, Point = F::Vec2>>(
+    s: &S,
+    columns: usize,
     (lo, hi): ([f64; 2], [f64; 2]),
 ) -> impl Fn(F) -> f64 + '_ {
-    let n = s.columns() - 1;
+    let n = columns - 1;
     move |y| {
         let h = (hi[0] - lo[0]) / n as f64;
         (0..n)
@@ -772,7 +773,13 @@ fn table_invariants<F: Float>() {
     for t in &TABLES {
         let s = build::<F>(t);
         let domain = domain_of::<F>(t);
-        check_2d(t.name, &s, domain, table_marginal(&s, domain), 8.0);
+        check_2d(
+            t.name,
+            &s,
+            domain,
+            table_marginal(&s, t.columns, domain),
+            8.0,
+        );
         // Midpoint rule on a grid aligned with the cells: exact for a bilinear cell (its
         // mean is its centre value), so only rounding remains.
         let (lo, hi) = domain;
@@ -1155,4 +1162,337 @@ fn reservoir_edges_and_errors_f64() {
     assert_eq!(r.add(1, f64::MAX, 0.5), Err(InversionError::SumOverflow));
     assert_eq!(r.merge(before, 0.5), Err(InversionError::SumOverflow));
     assert_eq!(r, before);
+}
+
+// ---------------------------------------------------------------------------------------------
+// ConditionalBilinear2D
+
+/// Three 4×3 slices over [−1, 2] × [0, 1] at θ ∈ {0, 0.5, 2}, with zero rows, columns and cells
+/// that differ between slices.
+const SLICES: [[f64; 12]; 3] = [
+    [
+        0.0, 1.0, 2.0, 1.0, //
+        0.0, 0.0, 0.0, 0.0, //
+        0.0, 3.0, 0.5, 4.0,
+    ],
+    [
+        1.0, 1.0, 1.0, 1.0, //
+        1.0, 1.0, 1.0, 1.0, //
+        1.0, 1.0, 1.0, 1.0,
+    ],
+    [
+        0.0, 0.0, 0.0, 9.0, //
+        0.0, 0.0, 0.0, 1.0, //
+        2.0, 0.0, 0.0, 0.0,
+    ],
+];
+const THETAS: [f64; 3] = [0.0, 0.5, 2.0];
+const SLICE_MIN: [f64; 2] = [-1.0, 0.0];
+const SLICE_MAX: [f64; 2] = [2.0, 1.0];
+
+fn conditional<F: Float>() -> ConditionalBilinear2D<F, 1> {
+    let values: Vec<F> = SLICES.iter().flat_map(|s| fs::<F>(s)).collect();
+    ConditionalBilinear2D::new(
+        &values,
+        4,
+        3,
+        SLICE_MIN.map(f),
+        SLICE_MAX.map(f),
+        [&fs::<F>(&THETAS)],
+    )
+    .unwrap()
+}
+
+fn slice_table<F: Float>(k: usize) -> PiecewiseBilinear2D<F> {
+    PiecewiseBilinear2D::new(&fs(&SLICES[k]), 4, 3, SLICE_MIN.map(f), SLICE_MAX.map(f)).unwrap()
+}
+
+/// At a tabulated θ the family is that slice's PiecewiseBilinear2D (normalized differently,
+/// so allow a few ulps); between, its pdf is the blend of the two slices' pdfs.
+fn conditional_matches_its_slices<F: Float>() {
+    let family = conditional::<F>();
+    assert_eq!(
+        (family.columns(), family.rows(), family.slice_count()),
+        (4, 3, 3)
+    );
+    // Compared through the other's inverse, |table.invert(slice.sample(u)) − u| in ε: where
+    // a segment of tiny mass is reached at u ≈ 1 the samples themselves are ill-conditioned.
+    let mut worst = 0.0f64;
+    for (k, &theta) in THETAS.iter().enumerate() {
+        let (slice, table) = (family.at([f(theta)]), slice_table::<F>(k));
+        for u in uniform_grid_2d::<F>() {
+            let p = slice.sample(u);
+            let back = table.invert(p);
+            assert_eq!(slice.pdf(p) > F::ZERO, table.pdf(p) > F::ZERO);
+            for c in 0..2 {
+                let e = (back[c].into_f64() - u[c].into_f64()).abs() / F::epsilon().into_f64();
+                worst = worst.max(e);
+            }
+        }
+    }
+    println!(
+        "ConditionalBilinear2D at tabulated θ, inverted by PiecewiseBilinear2D [{}]: ≤ {worst:.2} ε",
+        F::NAME
+    );
+    assert!(worst <= 8.0, "{worst}");
+    // Clamped outside the range, NaN to the lower end.
+    let below = family.at([f(-5.0)]).sample([F::HALF, F::HALF]);
+    assert_eq!(below, family.at([F::ZERO]).sample([F::HALF, F::HALF]));
+    assert_eq!(family.at([F::nan()]).sample([F::HALF, F::HALF]), below);
+    let above = family.at([f(7.0)]).sample([F::HALF, F::HALF]);
+    assert_eq!(above, family.at([F::TWO]).sample([F::HALF, F::HALF]));
+    // Between: λ = 0.3 of the way from θ = 0.5 to 2.
+    let theta = 0.5 + 0.3 * 1.5;
+    let blend = family.at([F::from_f64(theta)]);
+    let lambda = (F::from_f64(theta).into_f64() - 0.5) / 1.5;
+    let (a, b) = (slice_table::<F>(1), slice_table::<F>(2));
+    for u in uniform_grid_2d::<F>().into_iter().step_by(7) {
+        let p = blend.sample(u);
+        let expected = (1.0 - lambda) * a.pdf(p).into_f64() + lambda * b.pdf(p).into_f64();
+        let got = blend.pdf(p).into_f64();
+        assert!(
+            (got - expected).abs() <= 16.0 * F::epsilon().into_f64() * expected,
+            "[{}] pdf {got} vs blend {expected}",
+            F::NAME
+        );
+    }
+}
+
+#[test]
+fn conditional_matches_its_slices_f32() {
+    conditional_matches_its_slices::<f32>();
+}
+
+#[test]
+fn conditional_matches_its_slices_f64() {
+    conditional_matches_its_slices::<f64>();
+}
+
+fn conditional_invariants<F: Float>() {
+    let family = conditional::<F>();
+    let domain = (
+        SLICE_MIN.map(|v| f::<F>(v).into_f64()),
+        SLICE_MAX.map(|v| f::<F>(v).into_f64()),
+    );
+    for theta in [0.0, 0.2, 0.5, 1.1, 2.0] {
+        let slice = family.at([f(theta)]);
+        let name = format!("ConditionalBilinear2D θ = {theta}");
+        check_2d(
+            &name,
+            &slice,
+            domain,
+            table_marginal(&slice, 4, domain),
+            8.0,
+        );
+        let integral = integrate_2d(|x, y| slice.pdf(F::Vec2::new(x, y)), domain, [120, 80]);
+        let tolerance = if F::MANTISSA_DIGITS == 24 {
+            1e-5
+        } else {
+            1e-12
+        };
+        assert!(
+            (integral - 1.0).abs() <= tolerance,
+            "{name} [{}]: ∫pdf = {integral}",
+            F::NAME
+        );
+    }
+}
+
+#[test]
+fn conditional_invariants_f32() {
+    conditional_invariants::<f32>();
+}
+
+#[test]
+fn conditional_invariants_f64() {
+    conditional_invariants::<f64>();
+}
+
+/// χ² over the cells at an interpolated θ: each cell's probability is the blend of the two
+/// slices' cell probabilities.
+fn conditional_chi2<F: Float>(seed: u64) {
+    let family = conditional::<F>();
+    let theta = F::from_f64(1.1);
+    let lambda = (theta.into_f64() - 0.5) / 1.5;
+    let slice = family.at([theta]);
+    let cell_probabilities = |values: &[f64; 12]| -> Vec<f64> {
+        let node = |i: usize, j: usize| values[j * 4 + i];
+        let corner_sum =
+            |i: usize, j: usize| node(i, j) + node(i + 1, j) + node(i, j + 1) + node(i + 1, j + 1);
+        let total: f64 = (0..6).map(|k| corner_sum(k % 3, k / 3)).sum();
+        (0..6).map(|k| corner_sum(k % 3, k / 3) / total).collect()
+    };
+    let (a, b) = (
+        cell_probabilities(&SLICES[1]),
+        cell_probabilities(&SLICES[2]),
+    );
+    let probabilities: Vec<f64> = a
+        .iter()
+        .zip(&b)
+        .map(|(a, b)| (1.0 - lambda) * a + lambda * b)
+        .collect();
+    let mut rng = Pcg32::new(seed, 1500);
+    let mut counts = vec![0u64; 6];
+    for _ in 0..20_000 {
+        let p = slice.sample(rng.uniform_2d());
+        let i = (((p.x().into_f64() + 1.0) / 1.0) as usize).min(2);
+        let j = ((p.y().into_f64() / 0.5) as usize).min(1);
+        counts[j * 3 + i] += 1;
+    }
+    assert_chi2(
+        &format!("ConditionalBilinear2D χ² [{}]", F::NAME),
+        &counts,
+        &probabilities,
+    );
+}
+
+#[test]
+fn conditional_frequencies_match_the_blend() {
+    conditional_chi2::<f32>(31);
+    conditional_chi2::<f64>(32);
+}
+
+/// Two parameters (2 × 2 slices): the blend at (θ₀, θ₁) is the bilinear blend of the four.
+fn conditional_two_parameters<F: Float>() {
+    let slices = [
+        [1.0, 2.0, 3.0, 4.0],
+        [0.0, 1.0, 0.0, 1.0],
+        [1.0, 0.0, 0.0, 0.0],
+        [5.0, 5.0, 5.0, 5.0],
+    ];
+    let values: Vec<F> = slices.iter().flat_map(|s| fs::<F>(s)).collect();
+    let family = ConditionalBilinear2D::<F, 2>::new(
+        &values,
+        2,
+        2,
+        [F::ZERO; 2],
+        [F::ONE; 2],
+        [&fs::<F>(&[0.0, 1.0]), &fs::<F>(&[10.0, 20.0])],
+    )
+    .unwrap();
+    let (t0, t1) = (0.25, 0.6);
+    let slice = family.at([f(t0), f(10.0 + 10.0 * t1)]);
+    let t1 = (f::<F>(10.0 + 10.0 * t1).into_f64() - 10.0) / 10.0;
+    let t0 = f::<F>(t0).into_f64();
+    // Slice index = 2·index₀ + index₁ (the last axis fastest).
+    let weights = [
+        (1.0 - t0) * (1.0 - t1),
+        (1.0 - t0) * t1,
+        t0 * (1.0 - t1),
+        t0 * t1,
+    ];
+    let bilinears: Vec<Bilinear<F>> = slices
+        .iter()
+        .map(|c| Bilinear::new(c.map(f)).unwrap())
+        .collect();
+    let domain = ([0.0; 2], [1.0; 2]);
+    check_2d(
+        "ConditionalBilinear2D<2>",
+        &slice,
+        domain,
+        table_marginal(&slice, 2, domain),
+        8.0,
+    );
+    for u in uniform_grid_2d::<F>().into_iter().step_by(5) {
+        let p = slice.sample(u);
+        let expected: f64 = weights
+            .iter()
+            .zip(&bilinears)
+            .map(|(w, b)| w * b.pdf(p).into_f64())
+            .sum();
+        let got = slice.pdf(p).into_f64();
+        assert!(
+            (got - expected).abs() <= 16.0 * F::epsilon().into_f64() * expected,
+            "[{}] {got} vs {expected}",
+            F::NAME
+        );
+    }
+}
+
+#[test]
+fn conditional_two_parameters_f32() {
+    conditional_two_parameters::<f32>();
+}
+
+#[test]
+fn conditional_two_parameters_f64() {
+    conditional_two_parameters::<f64>();
+}
+
+fn conditional_errors<F: Float>() {
+    let ones = vec![F::ONE; 8];
+    let (lo, hi) = ([F::ZERO; 2], [F::ONE; 2]);
+    let two = fs::<F>(&[0.0, 1.0]);
+    let new1 = |v: &[F], axis: &[F]| ConditionalBilinear2D::<F, 1>::new(v, 2, 2, lo, hi, [axis]);
+    assert!(new1(&ones, &two).is_ok());
+    assert_eq!(
+        new1(&ones, &[]),
+        Err(InversionError::TooFewEntries {
+            minimum: 1,
+            found: 0
+        })
+    );
+    assert_eq!(
+        new1(&ones, &fs(&[1.0, 1.0])),
+        Err(InversionError::InvalidConditionalParameter {
+            axis: 0,
+            index: 1,
+            value: 1.0
+        })
+    );
+    assert!(matches!(
+        new1(&ones, &[F::nan(), F::ONE]),
+        Err(InversionError::InvalidConditionalParameter {
+            axis: 0,
+            index: 0,
+            ..
+        })
+    ));
+    assert_eq!(
+        new1(&ones[..7], &two),
+        Err(InversionError::LengthMismatch {
+            expected: 8,
+            found: 7
+        })
+    );
+    let mut bad = ones.clone();
+    bad[6] = -F::ONE;
+    assert_eq!(
+        new1(&bad, &two),
+        Err(InversionError::InvalidEntry {
+            index: 6,
+            value: -1.0
+        })
+    );
+    let mut zero_slice = ones.clone();
+    zero_slice[4..].fill(F::ZERO);
+    assert_eq!(
+        new1(&zero_slice, &two),
+        Err(InversionError::ZeroSlice { slice: 1 })
+    );
+    assert_eq!(
+        ConditionalBilinear2D::<F, 4>::new(&ones, 2, 2, lo, hi, [&two[..1]; 4]),
+        Err(InversionError::InvalidParameter {
+            name: "P",
+            value: 4.0
+        })
+    );
+    // P = 0 is a single PiecewiseBilinear2D.
+    let plain = ConditionalBilinear2D::<F, 0>::new(&ones[..4], 2, 2, lo, hi, []).unwrap();
+    assert_eq!(plain.at([]).pdf(F::Vec2::new(F::HALF, F::HALF)), F::ONE);
+    assert!(
+        InversionError::ZeroSlice { slice: 3 }
+            .to_string()
+            .contains("slice 3")
+    );
+}
+
+#[test]
+fn conditional_errors_f32() {
+    conditional_errors::<f32>();
+}
+
+#[test]
+fn conditional_errors_f64() {
+    conditional_errors::<f64>();
 }
