@@ -93,7 +93,7 @@ fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
 /// [x₀, x₁] × [y₀, y₁] at height h. The solid angle of [0, x] × [0, y] is asin(η(y)·σ(x)) with
 /// σ(x) = x/√(x² + h²), η(y) = y/√(y² + h²), so u₀ picks the x whose sub-rectangle [x₀, x] has
 /// solid angle u₀Ω by solving asin(η₁σ) − asin(η₀σ) = Θ := Θ₀ + u₀Ω in closed form,
-/// σ = sin Θ/√(N² + η₀² sin²Θ), N = (η₁ − η₀) + η₀(1 − cos Θ), x = hσ/√((1 − σ)(1 + σ));
+/// x = h·sin Θ/√(N² − (1 − η₀²) sin²Θ), N = (η₁ − η₀) + η₀(1 − cos Θ);
 /// then u₁ picks y uniformly in η_d(y) = y/√(d² + y²), d = √(x² + h²) (Ureña's second step).
 ///
 /// **What differs from pbrt-v4**, which falls back to area sampling below 10⁻³ sr while still
@@ -103,7 +103,9 @@ fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
 /// half-circles, the four signed foot rectangles; the one with the smaller rounding bound is
 /// used); η₁ − η₀ is
 /// computed from the exact width (no cancellation for a thin rectangle); 1 − cos Θ is
-/// 2 sin²(Θ/2); 1 ± η and 1 ± σ come from forms without cancellation, and the coordinates are
+/// 2 sin²(Θ/2); the factor of N² − (1 − η₀²) sin²Θ that vanishes at grazing angles is
+/// rewritten from the solid angle of the half-infinite strip beyond the sampled edge; 1 ± η
+/// come from forms without cancellation, and the coordinates are
 /// clamped to the rectangle against the last rounding. Coordinates are rescaled by the
 /// rectangle's extent, so nothing overflows or underflows. The positions inside the rectangle
 /// are then accurate to a few ε of direction, and the density stays exactly 1/Ω at 10⁻¹⁰ sr.
@@ -143,6 +145,13 @@ pub struct SphericalRectangle<F: Float> {
     /// η₀ = η(y₀) and η₁ − η₀ at d = h.
     eta0: F,
     delta_eta: F,
+    /// η₁ = η(y₁), κ₀ = √(1 − η₀²), κ₁ = √(1 − η₁²) at d = h.
+    eta1: F,
+    kappa0: F,
+    kappa1: F,
+    /// The solid angles of the half-infinite strips (−∞, x₀] × [y₀, y₁] and [x₁, ∞) × [y₀, y₁].
+    omega_left: F,
+    omega_right: F,
     /// The signed solid angle of [0, x₀] × [y₀, y₁].
     theta0: F,
     solid_angle: F,
@@ -227,7 +236,25 @@ impl<F: Float> SphericalRectangle<F> {
             });
         }
         let y1 = y0 + wy;
-        let eta0 = y0 / kernels::sqrt(y0 * y0 + h * h);
+        let (r_y0, r_y1) = (
+            kernels::sqrt(y0 * y0 + h * h),
+            kernels::sqrt(y1 * y1 + h * h),
+        );
+        let (eta0, eta1) = (y0 / r_y0, y1 / r_y1);
+        let (kappa0, kappa1) = (h / r_y0, h / r_y1);
+        // The half-infinite strips as spherical triangles with the vertex at infinity ±x̂
+        // (Van Oosterom–Strackee): the triple product is h·wy exactly and, on the side where
+        // each is used (x₀ < 0, resp. x₁ > 0), every term of the denominator is positive.
+        let strip = |x: F, sign: F| {
+            let (ra, rb) = (
+                kernels::sqrt(x * x + y0 * y0 + h * h),
+                kernels::sqrt(x * x + y1 * y1 + h * h),
+            );
+            let denominator = ra * rb + (x * x + y0 * y1 + h * h) + sign * x * (ra + rb);
+            F::TWO * (h * wy).atan2(denominator)
+        };
+        let omega_left = strip(x0, -F::ONE);
+        let omega_right = strip(x0 + wx, F::ONE);
         let delta_eta = eta_difference(y0, y1, wy, h);
         // Θ₀ = atan(p₁) − atan(p₀), p_i = x₀y_i/(h r_i), r_i = √(x₀² + y_i² + h²), as one
         // atan2 of (p₁ − p₀, 1 + p₀p₁) scaled by h² r₀ r₁, with p₁ − p₀ from the stable
@@ -246,6 +273,11 @@ impl<F: Float> SphericalRectangle<F> {
             h,
             eta0,
             delta_eta,
+            eta1,
+            kappa0,
+            kappa1,
+            omega_left,
+            omega_right,
             theta0,
             solid_angle,
             density,
@@ -319,11 +351,26 @@ impl<F: Float> Sampler<F> for SphericalRectangle<F> {
         let (sin_half, cos_half) = kernels::sin_cos_turns(theta * F::INV_FOUR_PI);
         let sin_theta = F::TWO * sin_half * cos_half;
         let n = self.delta_eta + self.eta0 * (F::TWO * sin_half * sin_half);
-        let sigma =
-            sin_theta / kernels::sqrt(n * n + self.eta0 * self.eta0 * sin_theta * sin_theta);
-        // |σ| < 1 mathematically; (1 − σ)(1 + σ) is 0 only by rounding at grazing angles, where
-        // the clamp below puts x on the rectangle's far edge.
-        let x = h * sigma / safe_sqrt((F::ONE - sigma) * (F::ONE + sigma));
+        // x/h = sin Θ/√((N − κ₀ sin Θ)(N + κ₀ sin Θ)), κ₀ = √(1 − η₀²). One factor is
+        // N + κ₀|sin Θ| (no cancellation); the other, N − κ₀|sin Θ|, vanishes as |x| → ∞ (grazing
+        // angles) and is rewritten as sin β₁ − sin(β₀ ± Θ) = 2 sin(Φ/2)·cos(β₁ − Φ/2), where
+        // Φ = the solid angle from the sampled edge out to infinity on the side of x:
+        // Ω([x₁, ∞)) + (1 − u₀)Ω for Θ ≥ 0, Ω((−∞, x₀]) + u₀Ω for Θ < 0, sums of positive
+        // terms. Which side is as random as u only for a rectangle straddling the foot of the
+        // perpendicular, and is chosen by a blend of finite values.
+        let large = n + self.kappa0 * sin_theta.abs();
+        let left = kernels::sign_bit_as_unit(theta);
+        let phi = kernels::blend(
+            left,
+            self.omega_left + u[0] * self.solid_angle,
+            self.omega_right + (F::ONE - u[0]) * self.solid_angle,
+        );
+        // Φ ∈ [0, π): Φ/(4π) ∈ [0, ¼).
+        let (sin_half_phi, cos_half_phi) = kernels::sin_cos_turns(phi * F::INV_FOUR_PI);
+        let small = F::TWO * sin_half_phi * (self.kappa1 * cos_half_phi + self.eta1 * sin_half_phi);
+        // small·large is 0 only by underflow far out at grazing angles, where the clamp puts
+        // x on the far edge (a NaN from 0/0 goes to x₀).
+        let x = h * sin_theta / kernels::sqrt(small * large);
         let x = if x > x0 {
             if x < x1 { x } else { x1 }
         } else {

@@ -157,19 +157,19 @@ fn triangle_cases() -> Vec<TriangleCase> {
         TriangleCase {
             name: "octant",
             vertices: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-            round_trip_eps: [64.0, 64.0],
+            round_trip_eps: [16.0, 16.0],
             jacobian: (1e-6, 1e-4),
         },
         TriangleCase {
             name: "oblique, clockwise",
             vertices: [[2.0, -1.0, 1.5], [-0.5, -1.0, 3.0], [0.3, 2.0, 0.7]],
-            round_trip_eps: [64.0, 64.0],
+            round_trip_eps: [16.0, 16.0],
             jacobian: (1e-6, 1e-4),
         },
         TriangleCase {
             name: "tiny 5e-11 sr (REFERENCE)",
             vertices: [[1.0, 0.0, 1e5], [0.0, 1.0, 1e5], [0.0, 0.0, 1e5]],
-            round_trip_eps: [4e5, 4e5],
+            round_trip_eps: [64.0, 64.0],
             jacobian: (1e-3, 1e-4),
         },
         TriangleCase {
@@ -185,19 +185,19 @@ fn triangle_cases() -> Vec<TriangleCase> {
         TriangleCase {
             name: "needle",
             vertices: [[0.0, 0.0, 1.0], [1.0, 1e-6, 1.0], [1.0, -1e-6, 1.0]],
-            round_trip_eps: [1e7, 1e7],
+            round_trip_eps: [64.0, 64.0],
             jacobian: (1e-3, 1e-4),
         },
         TriangleCase {
             name: "nearly 2π: 1e-2 rad above the horizon",
             vertices: horizon_triangle(1e-2),
-            round_trip_eps: [1e4, 1e4],
+            round_trip_eps: [256.0, 256.0],
             jacobian: (1e-3, 1e-4),
         },
         TriangleCase {
             name: "nearly 2π: 1e-4 rad above the horizon (pbrt-v4 #211)",
             vertices: horizon_triangle(1e-4),
-            round_trip_eps: [1e6, 1e6],
+            round_trip_eps: [3e4, 3e4],
             jacobian: (1e-2, 1e-5),
         },
         TriangleCase {
@@ -212,7 +212,7 @@ fn triangle_cases() -> Vec<TriangleCase> {
         TriangleCase {
             name: "touching the horizon",
             vertices: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-0.3, -0.3, 1e-3]],
-            round_trip_eps: [1e4, 1e4],
+            round_trip_eps: [4e3, 4e3],
             jacobian: (1e-3, 1e-4),
         },
     ]
@@ -484,7 +484,7 @@ fn rectangle_cases() -> Vec<RectangleCase> {
             corner: [-0.5, -0.5, 1.0],
             edge_x: [1.0, 0.0, 0.0],
             edge_y: [0.0, 1.0, 0.0],
-            round_trip_eps: [64.0, 64.0],
+            round_trip_eps: [16.0, 16.0],
             jacobian: (1e-6, 1e-4),
         },
         RectangleCase {
@@ -492,7 +492,7 @@ fn rectangle_cases() -> Vec<RectangleCase> {
             corner: [0.3, -1.2, 0.8],
             edge_x: [0.6, 0.8, 0.0],
             edge_y: [-0.8 * 0.5, 0.6 * 0.5, 2.0],
-            round_trip_eps: [256.0, 256.0],
+            round_trip_eps: [16.0, 16.0],
             jacobian: (1e-6, 1e-4),
         },
         RectangleCase {
@@ -500,7 +500,7 @@ fn rectangle_cases() -> Vec<RectangleCase> {
             corner: [-0.5e-5, -0.5e-5, 1.0],
             edge_x: [1e-5, 0.0, 0.0],
             edge_y: [0.0, 1e-5, 0.0],
-            round_trip_eps: [4e5, 4e5],
+            round_trip_eps: [16.0, 16.0],
             jacobian: (1e-3, 1e-4),
         },
         RectangleCase {
@@ -508,7 +508,7 @@ fn rectangle_cases() -> Vec<RectangleCase> {
             corner: [3e4, -4e4, 2e4],
             edge_x: [0.0, 0.0, 1.0],
             edge_y: [0.8, 0.6, 0.0],
-            round_trip_eps: [4e5, 4e5],
+            round_trip_eps: [2.5e5, 2.5e5],
             jacobian: (1e-3, 1e-4),
         },
         RectangleCase {
@@ -516,7 +516,7 @@ fn rectangle_cases() -> Vec<RectangleCase> {
             corner: [-1.0, 2.0, 0.0],
             edge_x: [2.0, 0.0, 0.0],
             edge_y: [0.0, 0.0, 1.0],
-            round_trip_eps: [256.0, 256.0],
+            round_trip_eps: [16.0, 16.0],
             jacobian: (1e-6, 1e-4),
         },
         RectangleCase {
@@ -524,7 +524,7 @@ fn rectangle_cases() -> Vec<RectangleCase> {
             corner: [-1000.0, -1000.0, 1.0],
             edge_x: [2000.0, 0.0, 0.0],
             edge_y: [0.0, 2000.0, 0.0],
-            round_trip_eps: [1e4, 1e4],
+            round_trip_eps: [1024.0, 1024.0],
             jacobian: (1e-3, 1e-4),
         },
         RectangleCase {
@@ -532,7 +532,7 @@ fn rectangle_cases() -> Vec<RectangleCase> {
             corner: [1.0, 0.0, 0.01],
             edge_x: [100.0, 0.0, 0.0],
             edge_y: [0.0, 1e-3, 0.0],
-            round_trip_eps: [1e6, 1e6],
+            round_trip_eps: [64.0, 64.0],
             jacobian: (1e-3, 1e-4),
         },
     ]
