@@ -10,9 +10,13 @@ use crate::special::{
     solve_increasing,
 };
 
-/// The smallest probability the slope inversions solve for: u = 0 is read as this, so that
-/// the slope stays finite (|slope| ≤ 26.3 in the α = 1 configuration).
-const SMALLEST_PROBABILITY: f64 = 1e-300;
+/// The smallest probability the slope inversions solve for, ε/4 of `F` (2⁻²⁵ in f32, 2⁻⁵⁴ in
+/// f64: half the smallest positive canonical uniform). u = 0 is read as this, so that the slope
+/// stays finite and its density positive in `F` (|slope| ≤ 4.0 in f32, 6.1 in f64, in the
+/// α = 1 configuration); smaller u map to the same normal.
+fn smallest_probability<F: Float>() -> f64 {
+    0.25 * F::epsilon().into_f64()
+}
 /// The slope bracket's half-width in the α = 1 configuration: erfc(27) underflows.
 const SLOPE_LIMIT: f64 = 27.0;
 
@@ -150,10 +154,7 @@ impl<F: Float> Beckmann<F> {
     /// # Errors
     /// [`ScatterError::InvalidIncidentDirection`] if `wo` is not finite, not unit within
     /// [`UNIT_LENGTH_TOLERANCE`](crate::UNIT_LENGTH_TOLERANCE), or below the horizon.
-    pub fn visible_normals(
-        &self,
-        wo: F::Vec3,
-    ) -> Result<BeckmannVisibleNormals<F>, ScatterError> {
+    pub fn visible_normals(&self, wo: F::Vec3) -> Result<BeckmannVisibleNormals<F>, ScatterError> {
         check_incident::<F>(wo)?;
         let (ax, ay) = self.alphas();
         let x = ax * wo.x().into_f64();
@@ -212,8 +213,9 @@ fn g1_over_cos(z: f64, r: f64) -> f64 {
 /// e^{−ỹ²}/√π. u₀ = C(x̃) with C(x) = (cos θs·erfc(−x) + sin θs·e^{−x²}/√π)/(same at cot θs),
 /// u₁ = erfc(−ỹ)/2; each is solved by Newton's method on ln C (bracketed, bisection as the
 /// safeguard), to 10⁻¹⁵. The slopes are rotated by φs, scaled by (αx, αy), and
-/// m = (−slope_x, −slope_y, 1)/|·|. u = 0 is read as 10⁻³⁰⁰, so every slope is finite. All in
-/// f64, rounded once for f32.
+/// m = (−slope_x, −slope_y, 1)/|·|. u below ε/4 (u = 0 included) is read as ε/4, half the
+/// smallest positive canonical uniform, so every slope is finite and its density positive in
+/// `F`. All in f64, rounded once for f32.
 ///
 /// **Density** D_ωo(m) = G1(ωo)·max(0, ωo·m)·D(m)/cos θo per unit **solid angle** of m (with
 /// G1(ωo)/cos θo finite down to cos θo = 0).
@@ -293,7 +295,7 @@ impl<F: Float> BeckmannVisibleNormals<F> {
     }
 
     fn sample_slope_along(&self, u0: f64) -> f64 {
-        let p = u0.max(SMALLEST_PROBABILITY);
+        let p = u0.max(smallest_probability::<F>());
         let target = kernels::ln(p) + self.ln_normalization;
         let start = if self.cos >= self.sin {
             normal_quantile_guess(p) * core::f64::consts::FRAC_1_SQRT_2
@@ -314,9 +316,9 @@ impl<F: Float> BeckmannVisibleNormals<F> {
     }
 }
 
-/// ỹ ≤ 0 with erfc(−ỹ)/2 = p for p ∈ (0, 1/2].
-fn sample_slope_across(p: f64) -> f64 {
-    let p = p.max(SMALLEST_PROBABILITY);
+/// ỹ ≤ 0 with erfc(−ỹ)/2 = p for p ∈ [ε/4, 1/2] (smaller p are read as ε/4).
+fn sample_slope_across(p: f64, smallest: f64) -> f64 {
+    let p = p.max(smallest);
     let target = kernels::ln(p);
     solve_increasing(
         |y| {
@@ -340,10 +342,11 @@ impl<F: Float> Sampler<F> for BeckmannVisibleNormals<F> {
         let u0 = u[0].into_f64();
         let u1 = u[1].into_f64();
         let along = self.sample_slope_along(u0);
+        let smallest = smallest_probability::<F>();
         let across = if u1 < 0.5 {
-            sample_slope_across(u1)
+            sample_slope_across(u1, smallest)
         } else {
-            -sample_slope_across(1.0 - u1)
+            -sample_slope_across(1.0 - u1, smallest)
         };
         let (ax, ay) = self.beckmann.alphas();
         let slope_x = ax * (self.cos_phi * along - self.sin_phi * across);
@@ -356,12 +359,18 @@ impl<F: Float> Sampler<F> for BeckmannVisibleNormals<F> {
         )
     }
 
+    /// Evaluated in f64 (ωo·m too, which cancels near the edge of visibility) and rounded once.
     fn pdf(&self, m: F::Vec3) -> F {
-        let cosine = self.wo.dot(m);
-        if !(cosine > F::ZERO) {
+        let o = (
+            self.wo.x().into_f64(),
+            self.wo.y().into_f64(),
+            self.wo.z().into_f64(),
+        );
+        let cosine = o.0 * m.x().into_f64() + o.1 * m.y().into_f64() + o.2 * m.z().into_f64();
+        if !(cosine > 0.0) {
             return F::ZERO;
         }
-        self.visible_scale * cosine * self.beckmann.d(m)
+        F::from_f64(self.visible_scale.into_f64() * cosine * self.beckmann.d_wide(m))
     }
 
     fn invert(&self, m: F::Vec3) -> [F; 2] {

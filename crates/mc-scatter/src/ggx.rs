@@ -275,7 +275,11 @@ impl<F: Float> Sampler<F> for GgxVisibleNormals<F> {
         let ny = m.y() / self.ggx.alpha_y;
         let nz = m.z();
         let inverse_length = F::ONE / kernels::sqrt(nx * nx + ny * ny + nz * nz);
-        let n = F::Vec3::new(nx * inverse_length, ny * inverse_length, nz * inverse_length);
+        let n = F::Vec3::new(
+            nx * inverse_length,
+            ny * inverse_length,
+            nz * inverse_length,
+        );
         let t = F::TWO * n.dot(ws);
         let h = n * t;
         let c = h - ws;

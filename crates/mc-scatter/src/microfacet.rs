@@ -114,8 +114,7 @@ impl<F: Float, V: VisibleNormals<F>> Sampler<F> for MicrofacetReflection<V> {
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
         let m = self.normals.sample(u);
         let wi = reflect(self.normals.incident(), m);
-        let pdf =
-            F::from_f64(0.25) * self.normals.visible_scale() * self.normals.distribution(m);
+        let pdf = F::from_f64(0.25) * self.normals.visible_scale() * self.normals.distribution(m);
         (wi, pdf)
     }
 }

@@ -115,7 +115,8 @@ pub(crate) fn solve_increasing(
             lo = x;
         }
         let mut next = x - value / slope;
-        if !(next > lo && next < hi) {
+        // Inclusive: a converged step lands on x, which is now an end of the bracket.
+        if !(next >= lo && next <= hi) {
             next = 0.5 * (lo + hi);
         }
         let step = (next - x).abs();

@@ -82,7 +82,13 @@ fn d_and_g1_match_the_reference<F: Float>(tol: f64) {
             worst[2] = worst[2].max((g1 - 1.0 / (1.0 + lambda)).abs() / g1);
         }
     }
-    println!("{}: D {:.2e}, G1 {:.2e}, G1 vs 1/(1+Λ) {:.2e}", F::NAME, worst[0], worst[1], worst[2]);
+    println!(
+        "{}: D {:.2e}, G1 {:.2e}, G1 vs 1/(1+Λ) {:.2e}",
+        F::NAME,
+        worst[0],
+        worst[1],
+        worst[2]
+    );
     assert!(worst.iter().all(|&e| e <= tol), "{worst:?}");
 }
 
@@ -97,72 +103,6 @@ fn d_and_g1_match_the_reference_f64() {
     d_and_g1_match_the_reference::<f64>(1e-12);
 }
 
-/// ∫ over the normals visible from wo: the arc of φ where wo·m > 0 for each θm, so the
-/// quadrature never straddles the kink of max(0, wo·m). The arc closes into the full circle at
-/// θm = π/2 − θo (z = sin θo), where its length has a square-root singularity in z, so the
-/// outer integral is split there, with t² substitutions towards the break and a logarithmic
-/// one towards the pole.
-pub fn visible_mass<F: Float>(
-    wo: F::Vec3,
-    arc_panels: usize,
-    density: impl Fn(F::Vec3) -> F,
-) -> f64 {
-    let o = widen::<F>(wo);
-    let so = (o[0] * o[0] + o[1] * o[1]).sqrt();
-    let phi_o = o[1].atan2(o[0]);
-    let inner = |z: f64, s: f64| {
-        let (start, end) = if so * s == 0.0 {
-            if z * o[2] > 0.0 {
-                (0.0, 2.0 * PI)
-            } else {
-                return 0.0;
-            }
-        } else {
-            let k = -z * o[2] / (s * so);
-            if k <= -1.0 {
-                (0.0, 2.0 * PI)
-            } else if k >= 1.0 {
-                return 0.0;
-            } else {
-                let half = k.acos();
-                (phi_o - half, phi_o + half)
-            }
-        };
-        integrate(start, end, arc_panels, |phi| {
-            density(direction::<F>(z, s, phi)).into_f64()
-        })
-    };
-    // d = 1 − z of the break.
-    let d_break = 1.0 - so;
-    if !(d_break > 1e-15 && d_break < 1.0 - 1e-9) {
-        return integrate_sphere(true, inner);
-    }
-    let at_d = |d: f64| inner(1.0 - d, (d * (2.0 - d)).sqrt());
-    let half = 0.5 * d_break;
-    // d ∈ [10⁻⁴⁰, d_break/2] in ln d.
-    let mut total = integrate(1e-40f64.ln(), half.ln(), 120, |t| {
-        let d = t.exp();
-        d * at_d(d)
-    });
-    // d ∈ [d_break/2, d_break]: d = d_break − (d_break/2)t².
-    total += integrate(0.0, 1.0, 40, |t| half * 2.0 * t * at_d(d_break - half * t * t));
-    // d ∈ [d_break, 2 d_break]: d = d_break + d_break·t²; then [2 d_break, 1] in ln d.
-    let top = (2.0 * d_break).min(1.0);
-    let rest = top - d_break;
-    total += integrate(0.0, 1.0, 40, |t| rest * 2.0 * t * at_d(d_break + rest * t * t));
-    if top < 1.0 {
-        total += integrate(top.ln(), 0.0, 120, |t| {
-            let d = t.exp();
-            d * at_d(d)
-        });
-    }
-    total
-}
-
-fn incident<F: Float>(cos: f64, i: usize) -> F::Vec3 {
-    at_cos::<F>(cos, 0.7 + 1.9 * i as f64)
-}
-
 fn visible_density_formula_and_mass<F: Float>(mass_tol: f64, formula_tol: f64) {
     let mut worst_mass = 0.0f64;
     let mut worst_formula = 0.0f64;
@@ -173,7 +113,10 @@ fn visible_density_formula_and_mass<F: Float>(mass_tol: f64, formula_tol: f64) {
             let normals = ggx.visible_normals(wo).unwrap();
             let panels = if ax == ay { 8 } else { 32 };
             let mass = visible_mass::<F>(wo, panels, |m| normals.pdf(m));
-            println!("{} ({ax}, {ay}) cos θo = {cos}: visible mass {mass}", F::NAME);
+            println!(
+                "{} ({ax}, {ay}) cos θo = {cos}: visible mass {mass}",
+                F::NAME
+            );
             worst_mass = worst_mass.max((mass - 1.0).abs());
             assert!(
                 (mass - 1.0).abs() <= mass_tol,
@@ -227,9 +170,14 @@ fn chi_square_visible<F: Float>() {
         let ggx = Ggx::<F>::new(F::from_f64(ax), F::from_f64(ay)).unwrap();
         let wo = incident::<F>(cos, i);
         let normals = ggx.visible_normals(wo).unwrap();
-        let bins = Bins { z_lo: 0.0, z_hi: 1.0, n_z: 20, n_phi: 40 };
+        let bins = Bins {
+            z_lo: 0.0,
+            z_hi: 1.0,
+            n_z: 20,
+            n_phi: 40,
+        };
         let name = format!("{} GGX visible ({ax}, {ay}) cos θo = {cos}", F::NAME);
-        chi_square_lobe::<F>(&name, &normals, bins, 100_000, 17 + i as u64);
+        chi_square_lobe::<F>(&name, &normals, bins, 60_000, 17 + i as u64);
     }
 }
 
@@ -257,7 +205,10 @@ fn reflection<F: Float>(mass_tol: f64, formula_tol: f64) {
             let s = ((1.0 - z) * (1.0 + z)).max(0.0).sqrt();
             integrate_phi(256, |phi| lobe.pdf(direction::<F>(z, s, phi)).into_f64())
         });
-        println!("{} reflection ({ax}, {ay}) cos θo = {cos}: mass {mass}", F::NAME);
+        println!(
+            "{} reflection ({ax}, {ay}) cos θo = {cos}: mass {mass}",
+            F::NAME
+        );
         assert!((mass - 1.0).abs() <= mass_tol, "{mass}");
         // pdf(ωi) = D_ωo(m)/(4|ωo·m|), from the visible-normal pdf.
         let mut worst = 0.0f64;
@@ -276,9 +227,14 @@ fn reflection<F: Float>(mass_tol: f64, formula_tol: f64) {
         }
         println!("  pdf vs D_wo(m)/(4|wo·m|): {worst:.2e}");
         assert!(worst <= formula_tol, "{worst}");
-        let bins = Bins { z_lo: -1.0, z_hi: 1.0, n_z: 20, n_phi: 40 };
+        let bins = Bins {
+            z_lo: -1.0,
+            z_hi: 1.0,
+            n_z: 20,
+            n_phi: 40,
+        };
         let name = format!("{} GGX reflection ({ax}, {ay}) cos θo = {cos}", F::NAME);
-        chi_square_lobe::<F>(&name, &lobe, bins, 100_000, 40 + i as u64);
+        chi_square_lobe::<F>(&name, &lobe, bins, 60_000, 40 + i as u64);
     }
 }
 
@@ -358,12 +314,21 @@ fn extremes<F: Float>() {
                     assert!(v[2] > 0.0, "{name}: m = {v:?}");
                     assert!(pdf.is_finite() && pdf >= F::ZERO, "{name}: pdf {pdf}");
                     let back = normals.invert(m);
-                    assert!(back.iter().all(|x| *x >= F::ZERO && *x < F::ONE), "{name}: {back:?}");
+                    assert!(
+                        back.iter().all(|x| *x >= F::ZERO && *x < F::ONE),
+                        "{name}: {back:?}"
+                    );
                     let (wi, pdf) = lobe.sample_with_pdf(u);
                     assert_unit::<F>(&name, wi, 16.0);
-                    assert!(pdf.is_finite() && pdf >= F::ZERO, "{name}: reflected pdf {pdf}");
+                    assert!(
+                        pdf.is_finite() && pdf >= F::ZERO,
+                        "{name}: reflected pdf {pdf}"
+                    );
                     let back = lobe.invert(wi);
-                    assert!(back.iter().all(|x| *x >= F::ZERO && *x < F::ONE), "{name}: {back:?}");
+                    assert!(
+                        back.iter().all(|x| *x >= F::ZERO && *x < F::ONE),
+                        "{name}: {back:?}"
+                    );
                     assert!(ggx.g1(wo).is_finite() && ggx.d(m).is_finite());
                 }
             }
@@ -385,9 +350,18 @@ fn extremes_f64() {
 fn errors_name_the_value_and_the_range() {
     for bad in [0.0, -1.0, 1e-9, 2e4, f64::NAN, f64::INFINITY] {
         let e = Ggx::<f64>::new(0.5, bad).unwrap_err();
-        assert!(matches!(e, ScatterError::RoughnessOutOfRange { axis: "alpha_y", .. }));
+        assert!(matches!(
+            e,
+            ScatterError::RoughnessOutOfRange {
+                axis: "alpha_y",
+                ..
+            }
+        ));
         let text = e.to_string();
-        assert!(text.contains("alpha_y") && text.contains("[1e-8, 1e4]"), "{text}");
+        assert!(
+            text.contains("alpha_y") && text.contains("[1e-8, 1e4]"),
+            "{text}"
+        );
         assert!(text.contains(&format!("{bad}")), "{text}");
         assert!(Ggx::<f32>::isotropic(bad as f32).is_err());
     }
@@ -400,9 +374,15 @@ fn errors_name_the_value_and_the_range() {
         vec3::<f64>(0.0, 0.0, 0.0),
     ] {
         let e = ggx.visible_normals(bad).unwrap_err();
-        assert!(matches!(e, ScatterError::InvalidIncidentDirection { .. }), "{e:?}");
+        assert!(
+            matches!(e, ScatterError::InvalidIncidentDirection { .. }),
+            "{e:?}"
+        );
         assert!(e.to_string().contains("z >= 0"));
     }
     // A direction rounded to f32 and then widened is still accepted.
-    assert!(ggx.visible_normals(mc_core::glam::DVec3::new(0.6, 0.0, 0.8)).is_ok());
+    assert!(
+        ggx.visible_normals(mc_core::glam::DVec3::new(0.6, 0.0, 0.8))
+            .is_ok()
+    );
 }

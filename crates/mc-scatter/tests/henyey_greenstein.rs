@@ -9,7 +9,17 @@ use mc_scatter::{HenyeyGreenstein, ScatterError};
 use std::f64::consts::PI;
 
 const ASYMMETRIES: [f64; 11] = [
-    0.0, 0.3, -0.3, 0.9, -0.9, 0.999, -0.999, 0.999999, -0.999999, 0.99999999, -0.99999999,
+    0.0,
+    0.3,
+    -0.3,
+    0.9,
+    -0.9,
+    0.999,
+    -0.999,
+    0.999999,
+    -0.999999,
+    0.99999999,
+    -0.99999999,
 ];
 
 /// The asymmetries above that stay inside (−1, 1) when rounded to `F` (±0.99999999 round to
@@ -33,8 +43,12 @@ fn exact_value_at_the_forward_peak() {
     // REFERENCE.md: g = 0.999999, cos θ = 1.
     let hg = HenyeyGreenstein::<f64>::new(0.999999).unwrap();
     let peak = hg.pdf(mc_core::glam::DVec3::Z);
+    #[allow(clippy::excessive_precision)] // the digits as REFERENCE.md prints them
     let exact = 159154863514.42379;
-    println!("f64: {peak} against {exact}: {:.2e}", (peak - exact).abs() / exact);
+    println!(
+        "f64: {peak} against {exact}: {:.2e}",
+        (peak - exact).abs() / exact
+    );
     // g = 0.999999 rounds to f64 within 2⁻⁵³; 1 − g carries that as 10⁻¹⁰ relative, tripled.
     assert!((peak - exact).abs() <= 4e-10 * exact, "{peak}");
     assert_eq!(peak, hg.pdf_cos_theta(1.0));
@@ -46,7 +60,10 @@ fn exact_value_at_the_forward_peak() {
     let hg32 = HenyeyGreenstein::<f32>::new(g32).unwrap();
     let peak32 = hg32.pdf(mc_core::glam::Vec3::Z) as f64;
     let exact32 = reference(g32 as f64, 1.0);
-    assert!((peak32 - exact32).abs() <= 4e-7 * exact32, "{peak32} vs {exact32}");
+    assert!(
+        (peak32 - exact32).abs() <= 4e-7 * exact32,
+        "{peak32} vs {exact32}"
+    );
 }
 
 fn density_matches_the_textbook<F: Float>(tol: f64) {
@@ -137,7 +154,12 @@ fn cdf_is_the_integral_of_the_density_f64() {
 fn chi_square<F: Float>() {
     for (i, &g) in [0.0, 0.7, -0.5, 0.95].iter().enumerate() {
         let hg = HenyeyGreenstein::<F>::new(F::from_f64(g)).unwrap();
-        let bins = Bins { z_lo: -1.0, z_hi: 1.0, n_z: 40, n_phi: 20 };
+        let bins = Bins {
+            z_lo: -1.0,
+            z_hi: 1.0,
+            n_z: 40,
+            n_phi: 20,
+        };
         let name = format!("{} Henyey–Greenstein g = {g}", F::NAME);
         chi_square_lobe::<F>(&name, &hg, bins, 100_000, 60 + i as u64);
     }
@@ -214,7 +236,10 @@ fn extremes<F: Float>() {
             let p = hg.pdf(w);
             assert!(p.is_finite() && p > F::ZERO, "{name}: {p}");
             let back = hg.invert(w);
-            assert!(back.iter().all(|x| *x >= F::ZERO && *x < F::ONE), "{name}: {back:?}");
+            assert!(
+                back.iter().all(|x| *x >= F::ZERO && *x < F::ONE),
+                "{name}: {back:?}"
+            );
             let c = hg.cdf_cos_theta(mc_core::Vector3::z(w));
             assert!(c >= F::ZERO && c <= F::ONE, "{name}: cdf {c}");
         }
@@ -237,7 +262,10 @@ fn errors_name_the_value_and_the_range() {
         let e = HenyeyGreenstein::<f64>::new(bad).unwrap_err();
         assert!(matches!(e, ScatterError::AsymmetryOutOfRange { .. }));
         let text = e.to_string();
-        assert!(text.contains("(-1, 1)") && text.contains(&format!("{bad}")), "{text}");
+        assert!(
+            text.contains("(-1, 1)") && text.contains(&format!("{bad}")),
+            "{text}"
+        );
         assert!(HenyeyGreenstein::<f32>::new(bad as f32).is_err());
     }
 }

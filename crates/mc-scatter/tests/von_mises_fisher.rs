@@ -19,15 +19,23 @@ fn exact_value_at_the_pole() {
     let p = sharp.pdf(mc_core::glam::DVec3::Z);
     println!("f64: {p} against {exact}");
     assert!((p - exact).abs() <= 2.0 * f64::EPSILON * exact, "{p}");
-    let p32 = VonMisesFisher::<f32>::new(1e6).unwrap().pdf(mc_core::glam::Vec3::Z) as f64;
-    assert!((p32 - exact).abs() <= 2.0 * f32::EPSILON as f64 * exact, "{p32}");
+    let p32 = VonMisesFisher::<f32>::new(1e6)
+        .unwrap()
+        .pdf(mc_core::glam::Vec3::Z) as f64;
+    assert!(
+        (p32 - exact).abs() <= 2.0 * f32::EPSILON as f64 * exact,
+        "{p32}"
+    );
     // Away from the pole, against the textbook form where it does not overflow (κ = 5).
     let vmf = VonMisesFisher::<f64>::new(5.0).unwrap();
     for cos in [-1.0, -0.3, 0.0, 0.4, 0.99] {
         let w = at_cos::<f64>(cos, 0.3);
         let textbook = 5.0 * (5.0 * w.z).exp() / (4.0 * PI * 5.0f64.sinh());
         let p = vmf.pdf(w);
-        assert!((p - textbook).abs() <= 1e-14 * textbook, "{cos}: {p} vs {textbook}");
+        assert!(
+            (p - textbook).abs() <= 1e-14 * textbook,
+            "{cos}: {p} vs {textbook}"
+        );
     }
 }
 
@@ -66,10 +74,16 @@ fn zero_is_the_uniform_sphere<F: Float>() {
         for cos in [-1.0, 0.0, 1.0] {
             let p = tiny.pdf(at_cos::<F>(cos, 0.0)).into_f64();
             let expected = (1.0 / (4.0 * PI)) * (1.0 + kappa * cos);
-            assert!((p - expected).abs() <= 4.0 * eps::<F>() * expected, "κ {kappa}: {p}");
+            assert!(
+                (p - expected).abs() <= 4.0 * eps::<F>() * expected,
+                "κ {kappa}: {p}"
+            );
         }
         let w = tiny.sample([F::HALF, F::ZERO]);
-        assert!(w.z().abs() <= F::from_f64(4.0 * eps::<F>() + kappa), "{w:?}");
+        assert!(
+            w.z().abs() <= F::from_f64(4.0 * eps::<F>() + kappa),
+            "{w:?}"
+        );
     }
     // The smallest positive κ (subnormal) keeps the normalization 1/(4π).
     let subnormal = VonMisesFisher::<F>::new(F::min_positive_value() * F::epsilon()).unwrap();
@@ -95,7 +109,10 @@ fn cdf_matches_the_map<F: Float>(tol_eps: f64) {
             let z = w.z();
             // u₀ is the mass between the pole and the sample: 1 − cdf(cos θ).
             let from_cdf = 1.0 - vmf.cdf_cos_theta(z).into_f64();
-            let p = vmf.pdf(w).into_f64().max(vmf.pdf(at_cos::<F>(z.into_f64(), 0.0)).into_f64());
+            let p = vmf
+                .pdf(w)
+                .into_f64()
+                .max(vmf.pdf(at_cos::<F>(z.into_f64(), 0.0)).into_f64());
             let conditioning = 2.0 * PI * p * eps::<F>() + eps::<F>();
             worst = worst.max((from_cdf - u[0].into_f64()).abs() / conditioning);
         }
@@ -119,7 +136,12 @@ fn cdf_matches_the_map_f64() {
 fn chi_square<F: Float>() {
     for (i, &kappa) in [0.0, 0.5, 5.0].iter().enumerate() {
         let vmf = VonMisesFisher::<F>::new(F::from_f64(kappa)).unwrap();
-        let bins = Bins { z_lo: -1.0, z_hi: 1.0, n_z: 40, n_phi: 20 };
+        let bins = Bins {
+            z_lo: -1.0,
+            z_hi: 1.0,
+            n_z: 40,
+            n_phi: 20,
+        };
         let name = format!("{} von Mises–Fisher κ = {kappa}", F::NAME);
         chi_square_lobe::<F>(&name, &vmf, bins, 100_000, 80 + i as u64);
     }
@@ -182,7 +204,10 @@ fn extremes<F: Float>() {
             assert!(pdf.is_finite() && pdf >= F::ZERO, "{name}: {pdf}");
             assert!(vmf.pdf(w).is_finite(), "{name}");
             let back = vmf.invert(w);
-            assert!(back.iter().all(|x| *x >= F::ZERO && *x < F::ONE), "{name}: {back:?}");
+            assert!(
+                back.iter().all(|x| *x >= F::ZERO && *x < F::ONE),
+                "{name}: {back:?}"
+            );
         }
     }
 }
@@ -203,7 +228,10 @@ fn errors_name_the_value_and_the_range() {
         let e = VonMisesFisher::<f64>::new(bad).unwrap_err();
         assert!(matches!(e, ScatterError::ConcentrationOutOfRange { .. }));
         let text = e.to_string();
-        assert!(text.contains("[0, 1e10]") && text.contains(&format!("{bad}")), "{text}");
+        assert!(
+            text.contains("[0, 1e10]") && text.contains(&format!("{bad}")),
+            "{text}"
+        );
     }
     assert!(VonMisesFisher::<f32>::new(1e10).is_ok());
     assert!(VonMisesFisher::<f32>::new(-0.0).is_ok());

@@ -84,28 +84,22 @@ const SMALLEST: f64 = 1e-40;
 /// end (the poles and the equator), so lobes as narrow as 10⁻²⁰ in 1 − cos θ are resolved.
 /// `inner` integrates over φ.
 pub fn integrate_sphere(upper_only: bool, inner: impl Fn(f64, f64) -> f64) -> f64 {
-    let lo = SMALLEST.ln();
-    let hi = 0.5f64.ln();
-    let panels = 120;
-    // Near +z: d = 1 − z = e^t.
-    let mut total = integrate(lo, hi, panels, |t| {
-        let d = t.exp();
-        d * inner(1.0 - d, (d * (2.0 - d)).sqrt())
-    });
-    // Just above the equator: z = e^t.
-    total += integrate(lo, hi, panels, |t| {
-        let z = t.exp();
-        z * inner(z, ((1.0 - z) * (1.0 + z)).sqrt())
-    });
+    // Each piece in t = ln(distance) over [ln 10⁻⁴⁰, ln 10⁻³] and, more finely,
+    // [ln 10⁻³, ln ½], where smooth lobes keep most of their mass.
+    let piece = |f: &dyn Fn(f64) -> f64| {
+        let (lo, mid, hi) = (SMALLEST.ln(), 1e-3f64.ln(), 0.5f64.ln());
+        let g = |t: f64| {
+            let x = t.exp();
+            x * f(x)
+        };
+        integrate(lo, mid, 80, g) + integrate(mid, hi, 60, g)
+    };
+    // Near +z (d = 1 − z), then just above the equator (z).
+    let mut total = piece(&|d| inner(1.0 - d, (d * (2.0 - d)).sqrt()));
+    total += piece(&|z| inner(z, ((1.0 - z) * (1.0 + z)).sqrt()));
     if !upper_only {
-        total += integrate(lo, hi, panels, |t| {
-            let z = t.exp();
-            z * inner(-z, ((1.0 - z) * (1.0 + z)).sqrt())
-        });
-        total += integrate(lo, hi, panels, |t| {
-            let e = t.exp();
-            e * inner(e - 1.0, (e * (2.0 - e)).sqrt())
-        });
+        total += piece(&|z| inner(-z, ((1.0 - z) * (1.0 + z)).sqrt()));
+        total += piece(&|e| inner(e - 1.0, (e * (2.0 - e)).sqrt()));
     }
     total
 }
@@ -246,7 +240,11 @@ impl Bins {
                             let s = ((1.0 - z) * (1.0 + z)).max(0.0).sqrt();
                             for &(y, wy) in &nodes {
                                 let phi = cp + 0.5 * hp * y;
-                                sum += wx * wy * 0.25 * hz * hp
+                                sum += wx
+                                    * wy
+                                    * 0.25
+                                    * hz
+                                    * hp
                                     * pdf(direction::<F>(z, s, phi)).into_f64();
                             }
                         }
@@ -261,16 +259,13 @@ impl Bins {
 
 /// Pearson's χ² of observed counts against expected probabilities (cells below an expected 5
 /// pooled, a leftover pool merged into the smallest cell), with its p-value Q(dof/2, χ²/2).
-/// Panics on a sample in a cell of zero probability.
+/// A cell whose quadrature is 0 but holds samples is pooled too (the support's edge can cut a
+/// sliver no node sees); samples where the pdf itself is 0 are refused by [`chi_square_lobe`].
 pub fn chi_square(observed: &[u64], probabilities: &[f64], n: u64) -> (f64, usize, f64) {
     let mut cells: Vec<(f64, f64)> = Vec::new();
     let (mut pool_o, mut pool_e) = (0.0, 0.0);
     for (&o, &p) in observed.iter().zip(probabilities) {
         let e = p * n as f64;
-        assert!(
-            e > 0.0 || o == 0,
-            "{o} samples in a cell of expected count {e}"
-        );
         if e < 5.0 {
             pool_o += o as f64;
             pool_e += e;
@@ -315,6 +310,11 @@ pub fn chi_square_lobe<F: Float>(
     let mut observed = vec![0u64; bins.count()];
     for _ in 0..n {
         let w = lobe.sample(rng.uniform_2d::<F>());
+        assert!(
+            lobe.pdf(w) > F::ZERO,
+            "{name}: a sample where the pdf is 0: {:?}",
+            widen::<F>(w)
+        );
         let index = bins
             .index(widen::<F>(w))
             .unwrap_or_else(|| panic!("{name}: sample {:?} outside the bins", widen::<F>(w)));
@@ -376,4 +376,77 @@ pub fn assert_unit<F: Float>(name: &str, w: F::Vec3, tol_eps: f64) -> [f64; 3] {
         "{name}: {v:?} (length {length})"
     );
     v
+}
+
+// ---------------------------------------------------------------------------------------
+// Microfacets
+
+/// ∫ over the normals visible from wo: the arc of φ where wo·m > 0 for each θm, so the
+/// quadrature never straddles the kink of max(0, wo·m). The arc closes into the full circle at
+/// θm = π/2 − θo (z = sin θo), where its length has a square-root singularity in z, so the
+/// outer integral is split there, with t² substitutions towards the break and a logarithmic
+/// one towards the pole.
+pub fn visible_mass<F: Float>(
+    wo: F::Vec3,
+    arc_panels: usize,
+    density: impl Fn(F::Vec3) -> F,
+) -> f64 {
+    let o = widen::<F>(wo);
+    let so = (o[0] * o[0] + o[1] * o[1]).sqrt();
+    let phi_o = o[1].atan2(o[0]);
+    let inner = |z: f64, s: f64| {
+        let (start, end) = if so * s == 0.0 {
+            if z * o[2] > 0.0 {
+                (0.0, 2.0 * PI)
+            } else {
+                return 0.0;
+            }
+        } else {
+            let k = -z * o[2] / (s * so);
+            if k <= -1.0 {
+                (0.0, 2.0 * PI)
+            } else if k >= 1.0 {
+                return 0.0;
+            } else {
+                let half = k.acos();
+                (phi_o - half, phi_o + half)
+            }
+        };
+        integrate(start, end, arc_panels, |phi| {
+            density(direction::<F>(z, s, phi)).into_f64()
+        })
+    };
+    // d = 1 − z of the break.
+    let d_break = 1.0 - so;
+    if !(d_break > 1e-15 && d_break < 1.0 - 1e-9) {
+        return integrate_sphere(true, inner);
+    }
+    let at_d = |d: f64| inner(1.0 - d, (d * (2.0 - d)).sqrt());
+    let half = 0.5 * d_break;
+    // d ∈ [10⁻⁴⁰, d_break/2] in ln d.
+    let mut total = integrate(1e-40f64.ln(), half.ln(), 120, |t| {
+        let d = t.exp();
+        d * at_d(d)
+    });
+    // d ∈ [d_break/2, d_break]: d = d_break − (d_break/2)t².
+    total += integrate(0.0, 1.0, 40, |t| {
+        half * 2.0 * t * at_d(d_break - half * t * t)
+    });
+    // d ∈ [d_break, 2 d_break]: d = d_break + d_break·t²; then [2 d_break, 1] in ln d.
+    let top = (2.0 * d_break).min(1.0);
+    let rest = top - d_break;
+    total += integrate(0.0, 1.0, 40, |t| {
+        rest * 2.0 * t * at_d(d_break + rest * t * t)
+    });
+    if top < 1.0 {
+        total += integrate(top.ln(), 0.0, 120, |t| {
+            let d = t.exp();
+            d * at_d(d)
+        });
+    }
+    total
+}
+
+pub fn incident<F: Float>(cos: f64, i: usize) -> F::Vec3 {
+    at_cos::<F>(cos, 0.7 + 1.9 * i as f64)
 }
