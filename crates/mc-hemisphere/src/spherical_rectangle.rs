@@ -97,18 +97,17 @@ fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
 /// then u₁ picks y uniformly in η_d(y) = y/√(d² + y²), d = √(x² + h²) (Ureña's second step).
 ///
 /// **What differs from pbrt-v4**, which falls back to area sampling below 10⁻³ sr while still
-/// reporting 1/Ω: nothing here forms the angle sum γ₀ + γ₁ + γ₂ + γ₃ − 2π. Ω is the sum of two
-/// Van Oosterom–Strackee triangles whose triple products are h·w_x·w_y exactly (or, for a
-/// rectangle near the foot of the perpendicular, where those triangles are nearly great
-/// half-circles, the four signed foot rectangles; the one with the smaller rounding bound is
-/// used); η₁ − η₀ is
-/// computed from the exact width (no cancellation for a thin rectangle); 1 − cos Θ is
-/// 2 sin²(Θ/2); the factor of N² − (1 − η₀²) sin²Θ that vanishes at grazing angles is
-/// rewritten from the solid angle of the half-infinite strip beyond the sampled edge; 1 ± η
-/// come from forms without cancellation, and the coordinates are
-/// clamped to the rectangle against the last rounding. Coordinates are rescaled by the
-/// rectangle's extent, so nothing overflows or underflows. The positions inside the rectangle
-/// are then accurate to a few ε of direction, and the density stays exactly 1/Ω at 10⁻¹⁰ sr.
+/// reporting 1/Ω: nothing here forms the angle sum γ₀ + γ₁ + γ₂ + γ₃ − 2π. Ω is the sum of two Van
+/// Oosterom–Strackee triangles whose triple products are h·w_x·w_y exactly (or, for a rectangle
+/// near the foot of the perpendicular, where those triangles are nearly great half-circles, the
+/// four signed foot rectangles; the one with the smaller rounding bound is used); η₁ − η₀ is
+/// computed from the exact width (no cancellation for a thin rectangle); 1 − cos Θ is 2 sin²(Θ/2);
+/// the factor of N² − (1 − η₀²) sin²Θ that vanishes at grazing angles is rewritten from the solid
+/// angle of the half-infinite strip beyond the sampled edge; 1 ± η come from forms without
+/// cancellation, and the coordinates are clamped to the rectangle against the last rounding.
+/// Coordinates are rescaled by the rectangle's extent, so nothing overflows or underflows. The
+/// positions inside the rectangle are then accurate to a few ε of direction, and the density stays
+/// exactly 1/Ω at 10⁻¹⁰ sr.
 ///
 /// **Density** 1/Ω with respect to **solid angle** inside the rectangle, 0 outside
 /// (membership: the ray's hit point within 16ε of angle of the rectangle, which every
