@@ -76,9 +76,11 @@ fn smallest_uniform<F: Float>() -> f64 {
 ///
 /// - pdf `p(x) = e^(−|z|)/(s(1 + e^(−|z|))²)` with `z = (x − μ)/s` (length measure);
 /// - cdf `P(x) = 1/(1 + e^(−z))`, as `e^z/(1 + e^z)` for `z < 0`;
-/// - sample `x = μ + s·ln(u/(1 − u))`, evaluated as `μ ∓ s·ln_1p((1 − 2w)/w)` with
-///   `w = min(u, 1 − u)` (exact) and the sign of `u − ½`: no cancellation at `u = ½`, and the
-///   tails mirror each other bit for bit where `1 − u` is exact;
+/// - sample `x = μ + s·ln(u/(1 − u))`, with `w = min(u, 1 − u)` (exact) and the sign of
+///   `u − ½`, evaluated in f64 as `μ ∓ s·ln_1p((1 − 2w)/w)` (no cancellation at `u = ½`,
+///   where `ln u − ln(1 − u)` loses every digit) and for f32 as `μ ∓ s·ln(w/(1 − w))` in f64,
+///   whose absolute error of a few 2⁻⁵³ is far below an f32 ulp of the smallest logit an f32
+///   `u` reaches; either way the tails mirror each other bit for bit where `1 − u` is exact;
 /// - invert `u = P(x)`, clamped below 1.
 ///
 /// `u = 0` is read as the smallest positive `F`, so the lowest sample is `μ − 103.28·s` in f32
@@ -170,7 +172,14 @@ impl<F: Float> Sampler<F> for Logistic<F> {
         } else {
             w
         };
-        let magnitude = -lower_logit(w);
+        let magnitude = if F::MANTISSA_DIGITS <= 24 {
+            // f32: ln(w/(1 − w)) in f64 has an absolute error of a few 2⁻⁵³, which is below
+            // 2⁻²⁹ of the smallest logit an f32 u can give (about 2⁻²², at u = ½ + 2⁻²⁴), and
+            // one ln is cheaper than the ln_1p of the general form.
+            -kernels::ln_f64(w / (1.0 - w))
+        } else {
+            -lower_logit(w)
+        };
         let logit = if q < 0.0 { -magnitude } else { magnitude };
         F::from_f64(self.mean + self.scale * logit)
     }
