@@ -1,12 +1,17 @@
-//! Bilinear, PiecewiseBilinear2D, IrregularPiecewiseLinear1D and WeightedReservoir, in f32 and
-//! f64: normalization by quadrature, round trips with the worst error measured (printed with
-//! `--nocapture`), the edge uniforms, zero rows/cells/segments never sampled, typed errors,
-//! and fixed-seed χ² checks of sampled frequencies.
+//! Bilinear, PiecewiseBilinear2D, ConditionalBilinear2D, IrregularPiecewiseLinear1D and
+//! WeightedReservoir, in f32 and f64: normalization by quadrature, round trips with the worst
+//! error measured (printed with `--nocapture`), the edge uniforms, zero rows/cells/segments
+//! never sampled, typed errors, and fixed-seed χ² checks of sampled frequencies.
 //!
-//! Every χ² check uses the critical value at α = 10⁻³ (Wilson–Hilferty, within 1% of the exact
-//! quantile for these degrees of freedom, on the conservative side); with the 12 checks
-//! below, a correct implementation fails a given seed with probability below 1.2%. The seeds
-//! are fixed, so the outcome is deterministic.
+//! Every χ² check uses the critical value at α = 10⁻³ by Wilson–Hilferty, which for the
+//! degrees of freedom here (1 to ~250) lies 0–3% above the exact quantile, so each check's
+//! false-alarm rate is at most 10⁻³; with the 18 checks below, a correct implementation fails
+//! a given seed with probability below 1.8%. The seeds are fixed, so the outcome is
+//! deterministic.
+//!
+//! (Over 600 lines: five samplers, each with its invariants, quadrature, round trips, an
+//! independent cross-check, χ² and errors in both precisions, sharing the 2D and χ² helpers
+//! at the top.)
 
 mod common;
 
