@@ -220,6 +220,11 @@ fn g1_over_cos(z: f64, r: f64) -> f64 {
 /// **Density** D_ωo(m) = G1(ωo)·max(0, ωo·m)·D(m)/cos θo per unit **solid angle** of m (with
 /// G1(ωo)/cos θo finite down to cos θo = 0).
 ///
+/// **Cost**: the two solves take about 3–4 Newton steps each, each an erfc, an exponential and
+/// a logarithm in f64: roughly 1 µs per sample on a 2020s x86-64 core, some 100× the GGX
+/// sampler (measured informally, not yet by a criterion bench). Prefer GGX where the choice is
+/// free.
+///
 /// **Inverse**: the slopes of m rotated back, u₀ = C(x̃), u₁ = erfc(−ỹ)/2, exact up to erfc's
 /// rounding. m.z ≤ 0 (outside the support) maps to (1 − ε, 1/2).
 ///

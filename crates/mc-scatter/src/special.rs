@@ -17,32 +17,39 @@ pub(crate) fn gaussian(x: f64) -> f64 {
     kernels::exp(-x * x)
 }
 
+/// 1/(2n + 1) for n < 48, so that the series multiplies instead of dividing.
+const INVERSE_ODD: [f64; 48] = {
+    let mut table = [0.0; 48];
+    let mut n = 0;
+    while n < 48 {
+        table[n] = 1.0 / (2 * n + 1) as f64;
+        n += 1;
+    }
+    table
+};
+
 /// erf x for |x| < 1.5 by the series of positive terms
-/// erf x = (2x/√π) e^{−x²} Σₙ (2x²)ⁿ/(1·3·…·(2n + 1)), which does not cancel.
+/// erf x = (2x/√π) e^{−x²} Σₙ (2x²)ⁿ/(1·3·…·(2n + 1)), which does not cancel (at most 27
+/// terms below 1.5).
 fn erf_series(x: f64) -> f64 {
     let two_x_squared = 2.0 * x * x;
     let mut term = 1.0;
     let mut sum = 1.0;
-    let mut n = 0.0;
-    while term > 1e-17 * sum {
-        n += 1.0;
-        term *= two_x_squared / (2.0 * n + 1.0);
+    let mut n = 1;
+    while term > 1e-17 * sum && n < INVERSE_ODD.len() {
+        term *= two_x_squared * INVERSE_ODD[n];
         sum += term;
+        n += 1;
     }
     FRAC_2_SQRT_PI * x * gaussian(x) * sum
 }
 
 /// The tail t of Laplace's continued fraction for x ≥ 1.5:
 /// erfc x = e^{−x²}/(√π (x + t)), t = (1/2)/(x + 1/(x + (3/2)/(x + 2/(x + …)))),
-/// evaluated backwards from a depth that reaches 10⁻¹⁵ (80 terms at 1.5, 30 beyond 3).
+/// evaluated backwards from a depth of min(90, 230/x² + 12) terms, which converges to 2·10⁻¹⁶
+/// relative on x ≥ 1.5 (the depths needed are 89 at 1.5, 55 at 2, 29 at 3, 16 at 5, 8 at 12).
 pub(crate) fn continued_fraction_tail(x: f64) -> f64 {
-    let depth = if x < 2.0 {
-        80
-    } else if x < 3.0 {
-        45
-    } else {
-        30
-    };
+    let depth = (230.0 / (x * x) + 12.0).min(90.0) as usize;
     let mut t = 0.0;
     let mut k = depth;
     while k > 0 {
@@ -90,8 +97,9 @@ pub(crate) fn erfc(x: f64) -> f64 {
 
 /// The root of an increasing g on `[lo, hi]` (g(lo) ≤ 0 ≤ g(hi) assumed) from the start `x`:
 /// Newton steps on `g_and_slope(x) = (g(x), g'(x))`, replaced by bisection whenever a step
-/// would leave the bracket or is not finite. Stops when a step is below 10⁻¹⁵(1 + |x|) (one
-/// more step is then taken) or after 200 evaluations, by when bisection alone has converged.
+/// would leave the bracket or is not finite. Newton converges quadratically, so after a step
+/// below 10⁻⁹(1 + |x|) the remaining error is of order 10⁻¹⁸ and the solver stops; bisection
+/// alone would have converged by the 200th evaluation.
 pub(crate) fn solve_increasing(
     g_and_slope: impl Fn(f64) -> (f64, f64),
     mut lo: f64,
@@ -103,7 +111,6 @@ pub(crate) fn solve_increasing(
     } else {
         0.5 * (lo + hi)
     };
-    let mut converged = false;
     for _ in 0..200 {
         let (value, slope) = g_and_slope(x);
         if value == 0.0 {
@@ -114,18 +121,14 @@ pub(crate) fn solve_increasing(
         } else {
             lo = x;
         }
-        let mut next = x - value / slope;
+        let newton = x - value / slope;
         // Inclusive: a converged step lands on x, which is now an end of the bracket.
-        if !(next >= lo && next <= hi) {
-            next = 0.5 * (lo + hi);
-        }
+        let accepted = newton >= lo && newton <= hi;
+        let next = if accepted { newton } else { 0.5 * (lo + hi) };
         let step = (next - x).abs();
         x = next;
-        if converged || hi - lo <= 1e-16 * (1.0 + x.abs()) {
+        if (accepted && step <= 1e-9 * (1.0 + x.abs())) || hi - lo <= 1e-16 * (1.0 + x.abs()) {
             return x;
-        }
-        if step <= 1e-15 * (1.0 + x.abs()) {
-            converged = true;
         }
     }
     x
