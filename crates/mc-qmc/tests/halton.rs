@@ -148,25 +148,25 @@ fn halton_f32_is_uniform_above_2_32() {
 #[test]
 fn scrambled_halton_is_uniform_per_point() {
     // Over many seeds, a fixed point's scrambled coordinate is uniform: mean 1/2, and its
-    // distribution over 10 bins passes a chi-square test at α = 1e-4 (critical 33.7, 9 dof).
+    // distribution over 10 bins passes mc-validate's χ² test at α = 1e-4 (8 tests: a
+    // false-alarm rate of 8e-4 for the whole function, with fixed seeds so it is deterministic).
     for scramble in [HaltonScramble::DigitPermutation, HaltonScramble::Owen] {
         for (index, dimension) in [(0u64, 0u32), (1, 1), (5, 4), (1 << 40, 7)] {
-            let mut bins = [0u32; 10];
+            let mut bins = [0.0f64; 10];
             let seeds = 4000u64;
             for seed in 0..seeds {
                 let x: f64 = Halton::new(scramble, seed)
                     .sample(index, dimension)
                     .unwrap();
-                bins[(x * 10.0) as usize] += 1;
+                bins[(x * 10.0) as usize] += 1.0;
             }
-            let expected = seeds as f64 / 10.0;
-            let chi2: f64 = bins
-                .iter()
-                .map(|&c| (c as f64 - expected).powi(2) / expected)
-                .sum();
+            let expected = [seeds as f64 / 10.0; 10];
+            let outcome = mc_validate::stats::chi2::chi2_test(&bins, &expected, 0.0);
             assert!(
-                chi2 <= 33.7,
-                "{scramble:?} ({index}, {dimension}): chi2 {chi2}, {bins:?}"
+                outcome.p_value > 1e-4,
+                "{scramble:?} ({index}, {dimension}): χ² {}, p {}, {bins:?}",
+                outcome.statistic,
+                outcome.p_value
             );
         }
     }

@@ -261,23 +261,20 @@ fn uniform_source_follows_the_stream() {
     assert_eq!(pair, [b.uniform::<f64>(), b.uniform::<f64>()]);
 }
 
-/// χ² over the 6 faces of a die: 6·10⁵ rolls, 5 degrees of freedom; the 99.9999% quantile
-/// is 35.9, so the false-alarm rate of this bound is 1e-6.
+/// χ² over the 6 faces of a die: 6·10⁵ rolls, mc-validate's χ² test at a false-alarm rate of
+/// 1e-6 (fixed seed, so deterministic).
 #[test]
 fn bounded_integers_are_uniform() {
     let mut rng = Pcg32::new(10, 20);
-    let mut counts = [0u64; 6];
+    let mut counts = [0.0f64; 6];
     let six = NonZeroU32::new(6).unwrap();
     let n = 600_000;
     for _ in 0..n {
-        counts[rng.bounded_u32(six) as usize] += 1;
+        counts[rng.bounded_u32(six) as usize] += 1.0;
     }
-    let expected = n as f64 / 6.0;
-    let chi_square: f64 = counts
-        .iter()
-        .map(|&c| (c as f64 - expected).powi(2) / expected)
-        .sum();
-    assert!(chi_square <= 35.9, "χ² = {chi_square}");
+    let expected = [n as f64 / 6.0; 6];
+    let outcome = mc_validate::stats::chi2::chi2_test(&counts, &expected, 0.0);
+    assert!(outcome.p_value > 1e-6, "χ² = {}, p = {}", outcome.statistic, outcome.p_value);
 }
 
 #[test]
