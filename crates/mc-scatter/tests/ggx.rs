@@ -181,6 +181,57 @@ fn chi_square_visible<F: Float>() {
     }
 }
 
+/// The χ² test has power: a sampler for α = 0.3 judged against the density for α = 0.33, and
+/// the reflection judged against a lobe 10% rougher, fail at the same sample count.
+#[test]
+fn chi_square_rejects_a_shifted_roughness() {
+    let wo = incident::<f64>(0.8, 0);
+    let right = Ggx::<f64>::isotropic(0.3)
+        .unwrap()
+        .visible_normals(wo)
+        .unwrap();
+    let wrong = Ggx::<f64>::isotropic(0.33)
+        .unwrap()
+        .visible_normals(wo)
+        .unwrap();
+    let bins = Bins {
+        z_lo: 0.0,
+        z_hi: 1.0,
+        n_z: 20,
+        n_phi: 40,
+    };
+    let p = chi_square_p::<f64>(
+        &Mismatched {
+            sampler: &right,
+            density: &wrong,
+        },
+        bins,
+        60_000,
+        17,
+    );
+    println!("α 0.3 against 0.33: p = {p:e}");
+    assert!(p < CHI_SQUARE_FALSE_ALARM, "{p}");
+    let right = right.reflection();
+    let wrong = Ggx::<f64>::new(0.3, 0.33).unwrap().reflection(wo).unwrap();
+    let bins = Bins {
+        z_lo: -1.0,
+        z_hi: 1.0,
+        n_z: 20,
+        n_phi: 40,
+    };
+    let p = chi_square_p::<f64>(
+        &Mismatched {
+            sampler: &right,
+            density: &wrong,
+        },
+        bins,
+        60_000,
+        18,
+    );
+    println!("reflection α (0.3, 0.3) against (0.3, 0.33): p = {p:e}");
+    assert!(p < CHI_SQUARE_FALSE_ALARM, "{p}");
+}
+
 #[test]
 fn chi_square_visible_normals_f32() {
     chi_square_visible::<f32>();
@@ -226,6 +277,23 @@ fn reflection<F: Float>(mass_tol: f64, formula_tol: f64) {
             }
         }
         println!("  pdf vs D_wo(m)/(4|wo·m|): {worst:.2e}");
+        // Round trip through the half vector (ωo + ωi)/|ωo + ωi|, whose rounding is relative
+        // to |ωo + ωi| = 2 ωo·m: weighted by that and by √(1 − u₀) as for the normals.
+        let mut worst_trip = 0.0f64;
+        for u in test_uniforms::<F>(300, 6) {
+            let wi = lobe.sample(u);
+            let back = lobe.invert(wi);
+            let (u0, u1) = (u[0].into_f64(), u[1].into_f64());
+            let weight = (1.0 - u0).sqrt() * (wo + wi).length().into_f64().min(1.0);
+            let e0 = (back[0].into_f64() - u0).abs();
+            let e1 = circular(back[1].into_f64(), u1) * (2.0 * u0).sqrt().min(1.0);
+            worst_trip = worst_trip.max(e0.max(e1) * weight);
+        }
+        println!(
+            "  round trip within {:.1} ε (weighted)",
+            worst_trip / eps::<F>()
+        );
+        assert!(worst_trip <= 16.0 * eps::<F>(), "{worst_trip}");
         assert!(worst <= formula_tol, "{worst}");
         let bins = Bins {
             z_lo: -1.0,

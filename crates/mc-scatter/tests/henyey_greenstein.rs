@@ -165,6 +165,30 @@ fn chi_square<F: Float>() {
     }
 }
 
+/// The χ² test has power: samples for g = 0.7 against the density for g = 0.72 fail.
+#[test]
+fn chi_square_rejects_a_shifted_asymmetry() {
+    let right = HenyeyGreenstein::<f64>::new(0.7).unwrap();
+    let wrong = HenyeyGreenstein::<f64>::new(0.72).unwrap();
+    let bins = Bins {
+        z_lo: -1.0,
+        z_hi: 1.0,
+        n_z: 40,
+        n_phi: 20,
+    };
+    let p = chi_square_p::<f64>(
+        &Mismatched {
+            sampler: &right,
+            density: &wrong,
+        },
+        bins,
+        100_000,
+        61,
+    );
+    println!("g 0.7 against 0.72: p = {p:e}");
+    assert!(p < CHI_SQUARE_FALSE_ALARM, "{p}");
+}
+
 #[test]
 fn chi_square_f32() {
     chi_square::<f32>();

@@ -291,6 +291,41 @@ pub fn chi_square(observed: &[u64], probabilities: &[f64], n: u64) -> (f64, usiz
     (statistic, dof, gamma_q(0.5 * dof as f64, 0.5 * statistic))
 }
 
+/// Samples from `sampler`, densities from `density`: a deliberately wrong lobe for testing
+/// that the χ² test rejects it.
+pub struct Mismatched<'a, F: Float> {
+    pub sampler: DynLobe<'a, F>,
+    pub density: DynLobe<'a, F>,
+}
+
+impl<F: Float> Sampler<F> for Mismatched<'_, F> {
+    type Uniform = [F; 2];
+    type Point = F::Vec3;
+    fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        self.sampler.sample(u)
+    }
+    fn pdf(&self, w: F::Vec3) -> F {
+        self.density.pdf(w)
+    }
+    fn invert(&self, w: F::Vec3) -> [F; 2] {
+        self.sampler.invert(w)
+    }
+}
+
+/// The χ² p-value of a lobe's samples against its pdf, without asserting it.
+pub fn chi_square_p<F: Float>(lobe: DynLobe<'_, F>, bins: Bins, n: u64, seed: u64) -> f64 {
+    let probabilities = bins.probabilities::<F>(&|w| lobe.pdf(w));
+    let mut rng = Pcg32::new(seed, 0x5ca7);
+    let mut observed = vec![0u64; bins.count()];
+    for _ in 0..n {
+        let w = lobe.sample(rng.uniform_2d::<F>());
+        if let Some(index) = bins.index(widen::<F>(w)) {
+            observed[index] += 1;
+        }
+    }
+    chi_square(&observed, &probabilities, n).2
+}
+
 /// Draws `n` samples from a lobe with a fixed-seed PCG32 stream, bins them and runs the χ²
 /// test against the pdf (expected counts by quadrature). Panics if p < the false-alarm rate.
 pub fn chi_square_lobe<F: Float>(
