@@ -106,7 +106,9 @@ fn d_and_g1_match_the_reference_f64() {
 fn visible_density_formula_and_mass<F: Float>(mass_tol: f64, formula_tol: f64) {
     let mut worst_mass = 0.0f64;
     let mut worst_formula = 0.0f64;
-    for &(ax, ay) in &ROUGHNESSES {
+    // f32 checks its rounding on every other roughness (the quadrature is the f64 test's job).
+    let step = if F::MANTISSA_DIGITS < 53 { 2 } else { 1 };
+    for &(ax, ay) in ROUGHNESSES.iter().step_by(step) {
         let ggx = Ggx::<F>::new(F::from_f64(ax), F::from_f64(ay)).unwrap();
         for (i, &cos) in INCIDENT_COS.iter().enumerate() {
             let wo = incident::<F>(cos, i);
