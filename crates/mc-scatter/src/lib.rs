@@ -13,6 +13,10 @@
 //! | Henyey–Greenstein | [`HenyeyGreenstein`] | the sphere | (1 − g²)/(4π (1 + g² − 2g cos θ)^{3/2}) (solid angle) |
 //! | von Mises–Fisher | [`VonMisesFisher`] | the sphere | κ/(2π(1 − e^{−2κ})) e^{κ(cos θ − 1)} (solid angle) |
 //!
+//! Directions are local: move them to and from world space with
+//! [`mc_hemisphere::Frame`] built on the shading normal (for a phase function, on the
+//! direction of propagation).
+//!
 //! The distributions themselves ([`Ggx`], [`Beckmann`]) give D(m), Smith's Λ(ω) and G1(ω);
 //! [`reflect`] mirrors a direction about a normal. Parameters are checked by `new(..)`, which
 //! returns a [`ScatterError`] naming the valid range and the offending value:
