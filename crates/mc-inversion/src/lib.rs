@@ -63,6 +63,19 @@
 //! | [`PiecewiseLinear1D`] | ≤ 1 ulp | 0.33 / 0.75 ε | 0.83 / 2.0 ε | 4 | 0 / 0 |
 //! | [`PiecewiseConstant2D`] (5 × 4, zeros) | 0 ulps | 0.5 ε per coordinate | 1.0 ε per coordinate | 8 ε·(1 + Σv) | — |
 //! | [`AliasTable`] (12 weights, 7 zero) | pmf and remaining u: 0 ulps | — | — | `sample(invert(i)) = i` | — |
+//! | [`IrregularPiecewiseLinear1D`] (6 tables¹) | ≤ 1 ulp | 0.50 / 1.25 ε² | 1.24 / 2.5 ε² | 4 | 0 / — ³ |
+//! | [`Bilinear`] (7 corner sets¹) | ≤ 1 ulp | 0.33 / 0.5 ε per coordinate | 1.81 / 3.5 ε per coordinate | 4 | — |
+//! | [`PiecewiseBilinear2D`] (4 tables¹) | ≤ 1 ulp | 0.44 / 3.0 ε per coordinate | 0.81 / 3.0 ε per coordinate | 8 | — |
+//! | [`ConditionalBilinear2D`] (P = 1 and 2; 3 and 4 slices¹) | f64 inverse of the f32 sample within 0.68 ε | 0.39 / 1.0 ε per coordinate | 1.32 / 3.0 ε per coordinate | 8 | — |
+//!
+//! - ¹ Measured by `tests/bilinear_irregular_reservoir.rs` (`-- --nocapture`) on its own
+//!   cases and grids (k/2¹⁴ plus the edge values in 1D, 133 × 133 points with the edges in
+//!   2D), not by `tests/measure.rs`. In 2D the round trip is measured against the marginal
+//!   density for `u₁` and the conditional for `u₀`; samples moved off an underflowing zero
+//!   corner (pdf subnormal in `F`, 4 of the 17 689 points in the one-corner tables) are not
+//!   counted.
+//! - ² Raw 3.6·10³ ε on `[10⁴, 10⁴ + 3]`, all of it the `p(x)·ulp(x)` of rounding `x`.
+//! - ³ Over pairs `(u, u⁺)` of the test grid, not all 2²⁴.
 //!
 //! The linear roots are written so that every rounded step is monotone in `u`: on an
 //! increasing density the root is divided through by `r`, `t = (a + b)/(a/r + √((a²/r + b² −

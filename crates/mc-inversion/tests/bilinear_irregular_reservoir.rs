@@ -1508,3 +1508,101 @@ fn conditional_errors_f32() {
 fn conditional_errors_f64() {
     conditional_errors::<f64>();
 }
+
+// ---------------------------------------------------------------------------------------------
+// f32 against f64, and steps back
+
+/// The f32 samplers against the f64 ones with the same (f32-exact) parameters, rounded to f32:
+/// the largest distance in f32 ulps, skipping f32 samples whose pdf is subnormal (moved off an
+/// underflowing corner, see `check_2d`).
+#[test]
+fn f32_samples_agree_with_f64() {
+    let ulps = |a: f32, b: f64| mc_core::ulp::ulp_distance(a, b as f32);
+    // Irregular, with its steps back between adjacent f32 uniforms.
+    let (mut worst, mut steps_back) = (0u64, 0u64);
+    for (c32, c64) in irregular_cases::<f32>()
+        .iter()
+        .zip(irregular_cases::<f64>())
+    {
+        let (s32, s64) = (c32.sampler.as_ref(), c64.sampler.as_ref());
+        for u in uniform_grid::<f32>().into_iter().step_by(3) {
+            let x = s32.sample(u);
+            if s32.pdf(x) >= f32::MIN_POSITIVE {
+                worst = worst.max(ulps(x, s64.sample(u as f64)));
+            }
+            let (x, next) = (
+                s32.sample(u),
+                s32.sample(u.next_up().min(f32::ONE_MINUS_EPSILON)),
+            );
+            if next < x {
+                steps_back = steps_back.max(mc_core::ulp::ulp_distance(x, next));
+            }
+        }
+    }
+    println!(
+        "IrregularPiecewiseLinear1D f32 vs f64: ≤ {worst} ulps; steps back ≤ {steps_back} ulps"
+    );
+    assert!(
+        worst <= 1 && steps_back == 0,
+        "{worst} ulps, {steps_back} back"
+    );
+    // The 2D samplers.
+    let mut report = Vec::new();
+    for corners in CORNER_SETS {
+        let (b32, b64) = (
+            Bilinear::<f32>::new(corners.map(f)).unwrap(),
+            Bilinear::<f64>::new(corners.map(f)).unwrap(),
+        );
+        report.push(("Bilinear", agreement_2d(&b32, &b64)));
+    }
+    for t in &TABLES {
+        report.push((
+            "PiecewiseBilinear2D",
+            agreement_2d(&build::<f32>(t), &build::<f64>(t)),
+        ));
+    }
+    let (c32, c64) = (conditional::<f32>(), conditional::<f64>());
+    for theta in [0.2f32, 1.1] {
+        let (s32, s64) = (c32.at([theta]), c64.at([f64::from(theta)]));
+        report.push(("ConditionalBilinear2D", agreement_2d(&s32, &s64)));
+    }
+    for name in ["Bilinear", "PiecewiseBilinear2D", "ConditionalBilinear2D"] {
+        let (ulps, back) = report
+            .iter()
+            .filter(|(n, _)| *n == name)
+            .fold((0u64, 0.0f64), |(a, b), (_, (u, e))| (a.max(*u), b.max(*e)));
+        println!(
+            "{name} f32 vs f64: ≤ {ulps} ulps; f64 inverse of the f32 sample ≤ {back:.3} ε_f32 from u"
+        );
+        // Rounding the sample to f32 alone moves the CDF by p·ulp(x)/2, several ε_f32 on a
+        // wide domain such as [−67.4, −1.19].
+        assert!(back <= 4.0, "{name}: {back} ε");
+    }
+}
+
+/// The largest ulp distance per coordinate between the f32 sample and the f64 one rounded to
+/// f32, and the largest `|invert₆₄(sample₃₂(u)) − u|` in f32 ε (asserted: where the sample
+/// depends steeply on the rounded y, or lies near 0 of a domain like [−1, 2], ulps of x say
+/// little). Samples whose f32 pdf is subnormal are skipped (moved, see `check_2d`).
+fn agreement_2d<S32, S64>(s32: &S32, s64: &S64) -> (u64, f64)
+where
+    S32: Sampler<f32, Uniform = [f32; 2], Point = <f32 as Float>::Vec2>,
+    S64: Sampler<f64, Uniform = [f64; 2], Point = <f64 as Float>::Vec2>,
+{
+    let (mut ulps, mut back) = (0u64, 0.0f64);
+    for u in uniform_grid_2d::<f32>() {
+        let p = s32.sample(u);
+        if s32.pdf(p) < f32::MIN_POSITIVE {
+            continue;
+        }
+        let q = s64.sample(u.map(f64::from));
+        ulps = ulps
+            .max(mc_core::ulp::ulp_distance(p.x, q.x as f32))
+            .max(mc_core::ulp::ulp_distance(p.y, q.y as f32));
+        let v = s64.invert(<f64 as Float>::Vec2::new(f64::from(p.x), f64::from(p.y)));
+        for k in 0..2 {
+            back = back.max((v[k] - f64::from(u[k])).abs() / f64::from(f32::EPSILON));
+        }
+    }
+    (ulps, back)
+}
