@@ -224,8 +224,12 @@ impl<F: Float> ContinuousSampler<F> for Logistic<F> {
 ///   and for intervals narrower than s as a product with `expm1`);
 /// - invert `u = P(x)`, clamped below 1.
 ///
-/// Near the middle of the distribution the sample carries an absolute error of a few
-/// `2⁻⁵³·s` (from the rounding of `L` and `U`) rather than a relative one.
+/// The f64 sample carries an absolute error of about `3·2⁻⁵³·s` (the roundings of `L`, `U` and
+/// their ratio, each relative, become absolute through the logarithm): within a few ulps where
+/// `|x| ≳ s`, but relative to `x` it grows like `s/|x|` near 0, and over the whole interval
+/// when `s ≫ b − a` (a nearly flat density). The f32 sample (computed in f64, rounded once)
+/// stays within an ulp while `s/(b − a)` is below about 10⁷; pbrt's hair lobes have
+/// `s ≤ 4.3` on `[−π, π]`.
 ///
 /// ```
 /// use mc_core::{Float, Sampler};

@@ -414,7 +414,8 @@ impl<F: Float> ContinuousSampler<F> for StandardNormal {
 /// down to `z ≈ −38.4`. The sample `μ + σ·Φ⁻¹(u)` adds the rounding of the product and sum.
 ///
 /// **Monotonicity.** f32: non-decreasing over adjacent floats (the f64 noise is far below an
-/// f32 ulp). f64: non-decreasing over adjacent floats in the tails; in the centre the
+/// f32 ulp; checked once over every f32 in `[0, 1)`, where every sample was also finite and
+/// equal to the f64 sample rounded). f64: non-decreasing over adjacent floats in the tails; in the centre the
 /// rational's rounding noise (up to 2 ulps) can exceed what the quantile moves per input step,
 /// so adjacent inputs there may step back by an ulp or two (measured: 2 for Φ⁻¹).
 ///

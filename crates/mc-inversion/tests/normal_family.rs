@@ -758,6 +758,13 @@ fn f32_matches_f64() {
             Box::new(Logistic::<f64>::new(-1.0, 3.0).unwrap()),
         ),
         (
+            Box::new(TrimmedLogistic::<f32>::new(4.28, -pi32, pi32).unwrap()),
+            Box::new(
+                TrimmedLogistic::<f64>::new(f64::from(4.28f32), f64::from(-pi32), f64::from(pi32))
+                    .unwrap(),
+            ),
+        ),
+        (
             Box::new(TrimmedLogistic::<f32>::new(0.3, -pi32, pi32).unwrap()),
             Box::new(TrimmedLogistic::<f64>::new(0.3, f64::from(-pi32), f64::from(pi32)).unwrap()),
         ),
