@@ -3,7 +3,7 @@
 //! of such tables interpolated over conditional parameters ([`ConditionalBilinear2D`], in
 //! `conditional.rs`).
 //!
-//! Both are sampled the same way: the marginal density of the second coordinate is linear
+//! All are sampled the same way: the marginal density of the second coordinate is linear
 //! (between node rows), so it is inverted exactly by `math::invert_linear`; given
 //! that coordinate, the conditional density of the first is linear again (between node
 //! columns), inverted the same way. The inverse map runs the two CDFs forwards.

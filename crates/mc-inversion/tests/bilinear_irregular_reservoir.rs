@@ -18,7 +18,7 @@ mod common;
 use common::{Case, check_point, integrate_pdf, spacing, uniform_grid};
 use mc_core::{Float, Sampler, Vector2};
 use mc_inversion::{
-    Bilinear, ConditionalBilinear2D, InversionError, IrregularPiecewiseLinear1D,
+    Bilinear, ConditionalBilinear2D, ContinuousSampler, InversionError, IrregularPiecewiseLinear1D,
     PiecewiseBilinear2D, PiecewiseLinear1D, WeightedReservoir,
 };
 use mc_rng::Pcg32;
@@ -1605,4 +1605,104 @@ where
         }
     }
     (ulps, back)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Random tables
+
+/// Random tables from a fixed seed: 40 irregular ones (2–40 nodes at offsets up to ±10³, gaps
+/// from 10⁻⁶ to 10 — down to one f32 ulp —, a third of the values zero, the rest spanning
+/// 10⁻⁶ … 10⁶), each checked at 303 uniforms, edges included; and 6 node grids (2–9 × 2–9 nodes,
+/// the same values) through `check_2d`.
+fn random_tables<F: Float>(seed: u64) {
+    let mut rng = Pcg32::new(seed, 7);
+    let value = |rng: &mut Pcg32| -> f64 {
+        if rng.uniform::<f64>() < 1.0 / 3.0 {
+            0.0
+        } else {
+            10f64.powf(12.0 * rng.uniform::<f64>() - 6.0)
+        }
+    };
+    let mut us: Vec<F> = (0..300).map(|_| rng.uniform()).collect();
+    us.extend([F::ZERO, F::ONE_MINUS_EPSILON, F::min_positive_value()]);
+    for case in 0..40 {
+        let n = 2 + (rng.next_u32() % 39) as usize;
+        // Positions built in f32, so that they are the same in both precisions.
+        let mut x = (2e3 * rng.uniform::<f64>() - 1e3) as f32;
+        let mut positions = Vec::with_capacity(n);
+        for _ in 0..n {
+            positions.push(F::from_f32(x));
+            let next = (f64::from(x) + 10f64.powf(7.0 * rng.uniform::<f64>() - 6.0)) as f32;
+            x = if next > x { next } else { x.next_up() };
+        }
+        let mut values: Vec<F> = (0..n).map(|_| f(value(&mut rng))).collect();
+        if values.iter().all(|&v| v == F::ZERO) {
+            values[0] = F::ONE;
+        }
+        let sampler = match IrregularPiecewiseLinear1D::new(&positions, &values) {
+            Ok(s) => s,
+            // Only a typed refusal is acceptable (a segment F cannot resolve).
+            Err(InversionError::UnrepresentableBin { .. }) => continue,
+            Err(e) => panic!("irregular case {case} [{}]: {e}", F::NAME),
+        };
+        let (lo, hi) = sampler.support();
+        for &u in &us {
+            let x = sampler.sample(u);
+            let pdf = sampler.pdf(x);
+            assert!(x.is_finite() && lo <= x && x <= hi && pdf > F::ZERO && pdf.is_finite());
+            assert_eq!(sampler.sample_with_pdf(u), (x, pdf));
+            // Round trip against the resolution of x: in a segment one or two ulps wide the
+            // density can change by 10¹⁰ across one ulp, so take the largest of its
+            // neighbours' densities.
+            let back = sampler.invert(x);
+            assert!(back >= F::ZERO && back < F::ONE);
+            let density = [x.next_down(), x, x.next_up()]
+                .iter()
+                .map(|&y| sampler.pdf(y).into_f64())
+                .fold(0.0, f64::max);
+            let resolution = F::epsilon().into_f64() + density * spacing(x);
+            let error = (back.into_f64() - u.into_f64()).abs() / resolution;
+            assert!(
+                error <= 4.0,
+                "irregular case {case} [{}] at u = {u:e}: {error}",
+                F::NAME
+            );
+        }
+    }
+    for case in 0..6 {
+        let (columns, rows) = (
+            2 + (rng.next_u32() % 8) as usize,
+            2 + (rng.next_u32() % 8) as usize,
+        );
+        let mut values: Vec<F> = (0..columns * rows).map(|_| f(value(&mut rng))).collect();
+        if values.iter().all(|&v| v == F::ZERO) {
+            values[0] = F::ONE;
+        }
+        let lo = [
+            f(-10.0 * rng.uniform::<f64>()),
+            f(100.0 * rng.uniform::<f64>()),
+        ];
+        let hi = [lo[0] + f(1.0 + rng.uniform::<f64>()), lo[1] + f(0.5)];
+        let table = PiecewiseBilinear2D::<F>::new(&values, columns, rows, lo, hi)
+            .unwrap_or_else(|e| panic!("2D case {case} [{}]: {e}", F::NAME));
+        let domain = (lo.map(|v| v.into_f64()), hi.map(|v| v.into_f64()));
+        let name = format!("random {columns}×{rows} table {case}");
+        check_2d(
+            &name,
+            &table,
+            domain,
+            table_marginal(&table, columns, domain),
+            8.0,
+        );
+    }
+}
+
+#[test]
+fn random_tables_f32() {
+    random_tables::<f32>(2026);
+}
+
+#[test]
+fn random_tables_f64() {
+    random_tables::<f64>(2027);
 }
