@@ -17,13 +17,20 @@ pub use mc_rng as rng;
 #[cfg(feature = "qmc")]
 pub use mc_qmc as qmc;
 
-/// Inverse-CDF samplers: exponential, linear, tent, tabulated 1D/2D, alias (feature `inversion`).
+/// Inverse-CDF samplers: exponential, normal, logistic, linear, tent, tabulated 1D/2D (regular,
+/// irregular, bilinear, conditional), alias tables, weighted reservoirs (feature `inversion`).
 #[cfg(feature = "inversion")]
 pub use mc_inversion as inversion;
 
-/// Hemisphere, sphere, cone and disk warps with their pdfs and inverses (feature `hemisphere`).
+/// Hemisphere, sphere, cone and disk warps, triangles, spherical triangles and rectangles, the
+/// equal-area and lat-long maps, with their pdfs and inverses (feature `hemisphere`).
 #[cfg(feature = "hemisphere")]
 pub use mc_hemisphere as hemisphere;
+
+/// Scattering lobes: GGX and Beckmann visible normals and reflection, Henyey–Greenstein,
+/// von Mises–Fisher (feature `scatter`).
+#[cfg(feature = "scatter")]
+pub use mc_scatter as scatter;
 
 /// Estimators with error bars, adaptive stopping and parallel runs (feature `estimate`).
 #[cfg(feature = "estimate")]
