@@ -92,6 +92,7 @@ fn run_validate(o: &ValidateOptions) -> i32 {
         ($f:ty) => {{
             let mut cases = catalogue::cases::<$f>(sizes);
             cases.extend(suite::mutants::<$f>(sizes));
+            cases.extend(catalogue::mutants::<$f>(sizes));
             if o.include_broken {
                 cases.extend(suite::broken::<$f>(sizes));
             }

@@ -2,8 +2,11 @@
 //! parameters (what `cargo xtask sample` and `--list` show), its builder from parsed parameters,
 //! and its validation cases (what `cargo xtask validate` runs), both generic over the precision.
 
-mod hemisphere;
+mod distributions;
+mod geometry;
+pub(crate) mod hemisphere;
 mod inversion;
+mod lobes;
 mod qmc;
 
 use crate::registry::{Built, CliFloat, Param, Params};
@@ -167,6 +170,144 @@ pub const ENTRIES: &[Entry] = &[
         hemisphere::polar_disk_cases
     ),
     entry!(
+        "normal",
+        [required("mean", ""), required("sigma", "")],
+        distributions::normal,
+        distributions::normal_cases
+    ),
+    entry!(
+        "log-normal",
+        [required("mu", ""), required("sigma", "")],
+        distributions::log_normal,
+        distributions::log_normal_cases
+    ),
+    entry!(
+        "logistic",
+        [required("mean", ""), required("scale", "")],
+        distributions::logistic,
+        distributions::logistic_cases
+    ),
+    entry!(
+        "trimmed-logistic",
+        [
+            required("scale", ""),
+            required("min", ""),
+            required("max", "")
+        ],
+        distributions::trimmed_logistic,
+        distributions::trimmed_logistic_cases
+    ),
+    entry!(
+        "irregular-piecewise-linear",
+        [
+            required("positions", " x1,x2,..."),
+            required("values", " v1,v2,...")
+        ],
+        distributions::irregular_piecewise_linear,
+        distributions::irregular_piecewise_linear_cases
+    ),
+    entry!(
+        "bilinear",
+        [required("corners", " v00,v10,v01,v11")],
+        distributions::bilinear,
+        distributions::bilinear_cases
+    ),
+    entry!(
+        "piecewise-bilinear-2d",
+        [
+            required("values", " ..."),
+            required("columns", " C"),
+            required("rows", " R")
+        ],
+        distributions::piecewise_bilinear_2d,
+        distributions::piecewise_bilinear_2d_cases
+    ),
+    entry!(
+        "ggx",
+        [
+            required("alpha-x", " A"),
+            optional("alpha-y", " A"),
+            optional("wo", " x,y,z")
+        ],
+        lobes::ggx,
+        lobes::ggx_cases
+    ),
+    entry!(
+        "ggx-reflection",
+        [
+            required("alpha-x", " A"),
+            optional("alpha-y", " A"),
+            optional("wo", " x,y,z")
+        ],
+        lobes::ggx_reflection,
+        lobes::ggx_reflection_cases
+    ),
+    entry!(
+        "beckmann",
+        [
+            required("alpha-x", " A"),
+            optional("alpha-y", " A"),
+            optional("wo", " x,y,z")
+        ],
+        lobes::beckmann,
+        lobes::beckmann_cases
+    ),
+    entry!(
+        "henyey-greenstein",
+        [required("g", " G")],
+        lobes::henyey_greenstein,
+        lobes::henyey_greenstein_cases
+    ),
+    entry!(
+        "von-mises-fisher",
+        [required("kappa", " K")],
+        lobes::von_mises_fisher,
+        lobes::von_mises_fisher_cases
+    ),
+    entry!("triangle", [], geometry::triangle, geometry::triangle_cases),
+    entry!(
+        "triangle-surface",
+        [
+            required("p0", " x,y,z"),
+            required("p1", " x,y,z"),
+            required("p2", " x,y,z")
+        ],
+        geometry::triangle_surface,
+        geometry::triangle_surface_cases
+    ),
+    entry!(
+        "spherical-triangle",
+        [
+            required("a", " x,y,z"),
+            required("b", " x,y,z"),
+            required("c", " x,y,z")
+        ],
+        geometry::spherical_triangle,
+        geometry::spherical_triangle_cases
+    ),
+    entry!(
+        "spherical-rectangle",
+        [
+            required("corner", " x,y,z"),
+            required("edge-x", " x,y,z"),
+            required("edge-y", " x,y,z")
+        ],
+        geometry::spherical_rectangle,
+        geometry::spherical_rectangle_cases
+    ),
+    entry!(
+        "equal-area-sphere",
+        [],
+        geometry::equal_area_sphere,
+        geometry::equal_area_sphere_cases
+    ),
+    entry!(
+        "lat-long",
+        [optional("up", " x,y,z")],
+        geometry::lat_long,
+        geometry::lat_long_cases
+    ),
+    entry!(
         "uniform",
         [required("dims", " D")],
         qmc::uniform,
@@ -239,6 +380,11 @@ pub fn find(name: &str) -> Result<&'static Entry, String> {
         }
         _ => format!("unknown sampler `{name}` (see `cargo xtask sample --list`)"),
     })
+}
+
+/// The mutants of the newer families (the older ones are in [`crate::suite::mutants`]).
+pub fn mutants<F: CliFloat>(sizes: Sizes) -> Vec<Case<F>> {
+    lobes::mutants(sizes)
 }
 
 /// Every entry's validation cases in precision `F`, in catalogue order.

@@ -70,9 +70,18 @@ pub fn simpson_2d(
         let mut inner = |xv: f64| f(xv, yv);
         // The inner depth is capped: where a pdf evaluated in f32 flips on a support's edge,
         // the inner integrand is noise that no tolerance absorbs.
-        simpson(&mut inner, x.0, x.1, tol / width_y, max_depth.min(14))
+        // And it is held 64 times tighter than the outer share, so that its own error is not
+        // noise the outer recursion then chases to its depth limit (which made a light's cells,
+        // whose edges cross them, cost 2^depth inner integrals).
+        simpson(
+            &mut inner,
+            x.0,
+            x.1,
+            tol / width_y / 64.0,
+            max_depth.min(14),
+        )
     };
-    simpson(&mut outer, y.0, y.1, tol, max_depth)
+    simpson(&mut outer, y.0, y.1, tol, max_depth.min(16))
 }
 
 #[cfg(test)]

@@ -1,0 +1,209 @@
+//! mc-inversion's normal family, logistics, irregular and bilinear tables: builders and cases.
+
+use crate::registry::{Built, CliFloat, Params, continuous, count, list, scalar};
+use crate::suite::{Sizes, case, own_cdf};
+use mc_inversion::{
+    Bilinear, IrregularPiecewiseLinear1D, LogNormal, Logistic, Normal, PiecewiseBilinear2D,
+    TrimmedLogistic,
+};
+use mc_validate::Domain;
+use mc_validate::erased::DynSampler;
+use mc_validate::suite::{Case, Check};
+use statrs::distribution::ContinuousCDF;
+use std::sync::Arc;
+
+pub fn normal<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let normal = Normal::new(scalar::<F>(p, "mean")?, scalar::<F>(p, "sigma")?)
+        .map_err(|e| format!("normal: {e}"))?;
+    Ok(continuous(normal))
+}
+
+pub fn normal_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    [("0", "1", 0.0, 1.0), ("3", "2", 3.0, 2.0)]
+        .into_iter()
+        .map(|(mean, sigma, m, sd)| {
+            let (mut c, b) = case::<F>("normal", &[("mean", mean), ("sigma", sigma)]);
+            c.checks.push((own_cdf(&b), s.ks));
+            let reference =
+                statrs::distribution::Normal::new(m, sd).unwrap_or_else(|e| unreachable!("{e}"));
+            c.checks.push((
+                Check::Ks {
+                    label: format!("statrs Normal({m}, {sd})"),
+                    cdf: Arc::new(move |x: F| reference.cdf(x.into_f64())),
+                },
+                s.ks,
+            ));
+            c
+        })
+        .collect()
+}
+
+pub fn log_normal<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let log_normal = LogNormal::new(scalar::<F>(p, "mu")?, scalar::<F>(p, "sigma")?)
+        .map_err(|e| format!("log-normal: {e}"))?;
+    Ok(continuous(log_normal))
+}
+
+pub fn log_normal_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let (mut c, b) = case::<F>("log-normal", &[("mu", "0"), ("sigma", "0.5")]);
+    c.checks.push((own_cdf(&b), s.ks));
+    let reference =
+        statrs::distribution::LogNormal::new(0.0, 0.5).unwrap_or_else(|e| unreachable!("{e}"));
+    c.checks.push((
+        Check::Ks {
+            label: "statrs LogNormal(0, 0.5)".into(),
+            cdf: Arc::new(move |x: F| reference.cdf(x.into_f64())),
+        },
+        s.ks,
+    ));
+    vec![c]
+}
+
+pub fn logistic<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let logistic = Logistic::new(scalar::<F>(p, "mean")?, scalar::<F>(p, "scale")?)
+        .map_err(|e| format!("logistic: {e}"))?;
+    Ok(continuous(logistic))
+}
+
+pub fn logistic_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let (mut c, b) = case::<F>("logistic", &[("mean", "0"), ("scale", "1")]);
+    c.checks.push((own_cdf(&b), s.ks));
+    c.checks.push((
+        Check::Ks {
+            label: "closed form 1/(1 + e^−x)".into(),
+            cdf: Arc::new(|x: F| 1.0 / (1.0 + (-x.into_f64()).exp())),
+        },
+        s.ks,
+    ));
+    vec![c]
+}
+
+pub fn trimmed_logistic<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let trimmed = TrimmedLogistic::new(
+        scalar::<F>(p, "scale")?,
+        scalar::<F>(p, "min")?,
+        scalar::<F>(p, "max")?,
+    )
+    .map_err(|e| format!("trimmed-logistic: {e}"))?;
+    Ok(continuous(trimmed))
+}
+
+pub fn trimmed_logistic_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let pi = std::f64::consts::PI;
+    let (mut c, b) = case::<F>(
+        "trimmed-logistic",
+        &[
+            ("scale", "0.3"),
+            ("min", "-3.141592653589793"),
+            ("max", "3.141592653589793"),
+        ],
+    );
+    c.checks.push((own_cdf(&b), s.ks));
+    let logistic = |x: f64| 1.0 / (1.0 + (-x / 0.3).exp());
+    let (low, high) = (logistic(-pi), logistic(pi));
+    c.checks.push((
+        Check::Ks {
+            label: "closed form".into(),
+            cdf: Arc::new(move |x: F| {
+                ((logistic(x.into_f64().clamp(-pi, pi)) - low) / (high - low)).clamp(0.0, 1.0)
+            }),
+        },
+        s.ks,
+    ));
+    vec![c]
+}
+
+pub fn irregular_piecewise_linear<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let table =
+        IrregularPiecewiseLinear1D::new(&list::<F>(p, "positions")?, &list::<F>(p, "values")?)
+            .map_err(|e| format!("irregular-piecewise-linear: {e}"))?;
+    Ok(continuous(table))
+}
+
+pub fn irregular_piecewise_linear_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let positions = [-1.0, -0.5, 0.25, 0.3, 2.0];
+    let values = [0.0, 2.0, 1.0, 0.0, 3.0];
+    let (mut c, b) = case::<F>(
+        "irregular-piecewise-linear",
+        &[("positions", "-1,-0.5,0.25,0.3,2"), ("values", "0,2,1,0,3")],
+    );
+    c.checks.push((own_cdf(&b), s.ks));
+    // Independently: trapezoids, and within a segment the integral of a linear density.
+    let areas: Vec<f64> = (0..4)
+        .map(|i| 0.5 * (values[i] + values[i + 1]) * (positions[i + 1] - positions[i]))
+        .collect();
+    let total: f64 = areas.iter().sum();
+    c.checks.push((
+        Check::Ks {
+            label: "independent cdf".into(),
+            cdf: Arc::new(move |x: F| {
+                let x = x.into_f64();
+                let mut below = 0.0;
+                for i in 0..4 {
+                    let (a, b) = (positions[i], positions[i + 1]);
+                    if x >= b {
+                        below += areas[i];
+                    } else if x > a {
+                        let t = x - a;
+                        let slope = (values[i + 1] - values[i]) / (b - a);
+                        below += values[i] * t + 0.5 * slope * t * t;
+                        break;
+                    } else {
+                        break;
+                    }
+                }
+                (below / total).clamp(0.0, 1.0)
+            }),
+        },
+        s.ks,
+    ));
+    vec![c]
+}
+
+pub fn bilinear<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let corners = list::<F>(p, "corners")?;
+    let corners: [F; 4] = corners
+        .as_slice()
+        .try_into()
+        .map_err(|_| format!("--corners: {} values, not 4", corners.len()))?;
+    let bilinear = Bilinear::new(corners).map_err(|e| format!("bilinear: {e}"))?;
+    Ok(Built::of(DynSampler::planar(bilinear)))
+}
+
+pub fn bilinear_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let (mut c, _) = case::<F>("bilinear", &[("corners", "0,1,3,0.5")]);
+    c.checks.push((
+        Check::Grid(Domain::rectangle((0.0, 1.0), (0.0, 1.0), 12, 12)),
+        s.chi2,
+    ));
+    vec![c]
+}
+
+pub fn piecewise_bilinear_2d<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let table = PiecewiseBilinear2D::new(
+        &list::<F>(p, "values")?,
+        count(p, "columns")?,
+        count(p, "rows")?,
+        [F::ZERO; 2],
+        [F::ONE; 2],
+    )
+    .map_err(|e| format!("piecewise-bilinear-2d: {e}"))?;
+    Ok(Built::of(DynSampler::planar(table)))
+}
+
+pub fn piecewise_bilinear_2d_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    // 4 × 3 nodes (3 × 2 cells) with a zero node and a zero-mass corner cell.
+    let (mut c, _) = case::<F>(
+        "piecewise-bilinear-2d",
+        &[
+            ("values", "0,1,2,0,3,1,0.5,2,5,0,1,2"),
+            ("columns", "4"),
+            ("rows", "3"),
+        ],
+    );
+    c.checks.push((
+        Check::Grid(Domain::rectangle((0.0, 1.0), (0.0, 1.0), 12, 8)),
+        s.chi2,
+    ));
+    vec![c]
+}
