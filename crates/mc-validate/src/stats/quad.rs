@@ -70,18 +70,102 @@ pub fn simpson_2d(
         let mut inner = |xv: f64| f(xv, yv);
         // The inner depth is capped: where a pdf evaluated in f32 flips on a support's edge,
         // the inner integrand is noise that no tolerance absorbs.
-        // And it is held 64 times tighter than the outer share, so that its own error is not
-        // noise the outer recursion then chases to its depth limit (which made a light's cells,
-        // whose edges cross them, cost 2^depth inner integrals).
-        simpson(
-            &mut inner,
-            x.0,
-            x.1,
-            tol / width_y / 64.0,
-            max_depth.min(14),
-        )
+        simpson(&mut inner, x.0, x.1, tol / width_y, max_depth.min(14))
     };
-    simpson(&mut outer, y.0, y.1, tol, max_depth.min(16))
+    globally_adaptive_simpson(&mut outer, y.0, y.1, tol, max_depth, OUTER_INTERVALS)
+}
+
+/// The most intervals [`simpson_2d`]'s outer integral is cut into.
+const OUTER_INTERVALS: usize = 4096;
+
+/// ∫_a^b f by Simpson's rule on intervals refined largest-error first (not depth first), until
+/// the summed error estimate is within `tol`, no interval is above `max_depth` halvings, or
+/// there are `max_intervals` of them.
+///
+/// Depth-first recursion halves its tolerance at each level; when `f` carries noise of its own
+/// (an inner integral that met its depth limit at a light's edge), the error estimate of every
+/// sub-interval then stays above its share and the recursion runs to 2^depth evaluations.
+/// Refining the worst interval first spends the same effort where it matters, and stops.
+fn globally_adaptive_simpson(
+    f: &mut dyn FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    tol: f64,
+    max_depth: u32,
+    max_intervals: usize,
+) -> f64 {
+    struct Piece {
+        a: f64,
+        b: f64,
+        fa: f64,
+        fm: f64,
+        fb: f64,
+        estimate: f64,
+        error: f64,
+        depth: u32,
+    }
+    let split = |p: &Piece, f: &mut dyn FnMut(f64) -> f64| -> [Piece; 2] {
+        let m = 0.5 * (p.a + p.b);
+        let (flm, frm) = (f(0.5 * (p.a + m)), f(0.5 * (m + p.b)));
+        let left = (m - p.a) / 6.0 * (p.fa + 4.0 * flm + p.fm);
+        let right = (p.b - m) / 6.0 * (p.fm + 4.0 * frm + p.fb);
+        let error = (left + right - p.estimate).abs() / 15.0;
+        [
+            Piece {
+                a: p.a,
+                b: m,
+                fa: p.fa,
+                fm: flm,
+                fb: p.fm,
+                estimate: left,
+                error: 0.5 * error,
+                depth: p.depth + 1,
+            },
+            Piece {
+                a: m,
+                b: p.b,
+                fa: p.fm,
+                fm: frm,
+                fb: p.fb,
+                estimate: right,
+                error: 0.5 * error,
+                depth: p.depth + 1,
+            },
+        ]
+    };
+    let (fa, fm, fb) = (f(a), f(0.5 * (a + b)), f(b));
+    let whole = Piece {
+        a,
+        b,
+        fa,
+        fm,
+        fb,
+        estimate: (b - a) / 6.0 * (fa + 4.0 * fm + fb),
+        error: f64::INFINITY,
+        depth: 0,
+    };
+    let mut pieces = vec![whole];
+    while pieces.len() < max_intervals {
+        let total: f64 = pieces.iter().map(|p| p.error).sum();
+        if total <= tol {
+            break;
+        }
+        let Some((worst, _)) = pieces
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.depth < max_depth)
+            .max_by(|x, y| x.1.error.total_cmp(&y.1.error))
+        else {
+            break;
+        };
+        let halves = split(&pieces[worst], f);
+        let [left, right] = halves;
+        pieces[worst] = left;
+        pieces.push(right);
+    }
+    // Richardson's correction per piece needs the parent's estimate; the children's sum is
+    // what remains, accurate to the summed error estimate.
+    pieces.iter().map(|p| p.estimate).sum()
 }
 
 #[cfg(test)]
