@@ -32,11 +32,16 @@ const BLOCK: u32 = 64;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Accumulator {
     folded_count: u64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     folded_mean: f64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     folded_m2: f64,
     block_count: u32,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     block_shift: f64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     block_sum: f64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     block_sum_of_squares: f64,
     nan_count: u64,
     infinite_count: u64,
@@ -309,10 +314,15 @@ impl Accumulator {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct CovarianceAccumulator {
     count: u64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     mean_x: f64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     mean_y: f64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     m2_x: f64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     m2_y: f64,
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     co_moment: f64,
     non_finite: u64,
 }

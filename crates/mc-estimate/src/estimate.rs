@@ -19,8 +19,10 @@ const NORMAL_ABOVE_DEGREES_OF_FREEDOM: u64 = 10_000;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Estimate {
     /// The estimate of the integral.
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     pub value: f64,
     /// The estimated variance of `value`, σ̂²/n; +∞ when it cannot be estimated (n < 2).
+    #[cfg_attr(feature = "serde", serde(with = "crate::exact_float"))]
     pub variance_of_mean: f64,
     /// The number of finite terms averaged (samples, or replicates for RQMC).
     pub samples: u64,
@@ -51,6 +53,36 @@ impl ConfidenceInterval {
     /// (upper − lower)/2.
     pub fn half_width(&self) -> f64 {
         0.5 * (self.upper - self.lower)
+    }
+}
+
+/// `value ± half-width (95%)`, with as many digits as the half-width's leading two need (the
+/// precision given, `{:.3}`, overrides it), and the count of non-finite terms if there were any:
+/// "2.0003 ± 0.0041 (95%)", "1.5 ± inf (95%)" for n < 2.
+///
+/// ```
+/// use mc_estimate::Estimate;
+/// let estimate = Estimate { value: 2.00031, variance_of_mean: 4.4e-6, samples: 10_000, degrees_of_freedom: 9_999, non_finite: 0 };
+/// assert_eq!(estimate.to_string(), "2.0003 ± 0.0041 (95%)");
+/// assert_eq!(format!("{estimate:.2}"), "2.00 ± 0.00 (95%)");
+/// ```
+impl core::fmt::Display for Estimate {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let half_width = self.half_width(0.95).unwrap_or(f64::NAN);
+        let digits = f.precision().unwrap_or_else(|| {
+            if half_width.is_finite() && half_width > 0.0 {
+                // Two significant digits of the half-width.
+                let exponent = libm::floor(libm::log10(half_width)) as i32;
+                (1 - exponent).clamp(0, 17) as usize
+            } else {
+                6
+            }
+        });
+        write!(f, "{:.*} ± {:.*} (95%)", digits, self.value, digits, half_width)?;
+        if self.non_finite > 0 {
+            write!(f, ", {} non-finite terms left out", self.non_finite)?;
+        }
+        Ok(())
     }
 }
 

@@ -53,6 +53,8 @@ mod adaptive;
 mod error;
 mod estimate;
 mod estimator;
+#[cfg(feature = "serde")]
+mod exact_float;
 mod lighting;
 #[cfg(feature = "parallel")]
 pub mod parallel;
