@@ -50,6 +50,8 @@ extern crate alloc;
 extern crate std;
 
 mod disk;
+#[cfg(feature = "rand")]
+pub mod distr;
 mod equal_area;
 mod error;
 mod frame;

@@ -10,7 +10,9 @@ use rand::distr::Distribution;
 
 #[cfg(feature = "alloc")]
 use crate::{AliasTable, PiecewiseConstant1D, PiecewiseConstant2D, PiecewiseLinear1D};
-use crate::{Exponential, Linear, Tent, TruncatedExponential};
+use crate::{Bilinear, Exponential, Linear, Tent, TruncatedExponential};
+#[cfg(feature = "alloc")]
+use crate::{BilinearSlice, IrregularPiecewiseLinear1D, PiecewiseBilinear2D};
 use crate::{LogNormal, Logistic, Normal, StandardNormal, TrimmedLogistic};
 
 /// One canonical uniform in `[0, 1)` from `rng`.
@@ -21,6 +23,15 @@ pub fn canonical<F: Float, R: Rng + ?Sized>(rng: &mut R) -> F {
     } else {
         F::from_canonical_u64(rng.next_u64())
     }
+}
+
+/// Two canonical uniforms `[u₀, u₁]` from `rng`, `u₀` drawn first (the order every 2D
+/// sampler here consumes them in).
+#[inline]
+pub fn canonical_2d<F: Float, R: Rng + ?Sized>(rng: &mut R) -> [F; 2] {
+    let u0 = canonical(rng);
+    let u1 = canonical(rng);
+    [u0, u1]
 }
 
 macro_rules! continuous {
@@ -45,14 +56,34 @@ impl<F: Float> Distribution<F> for StandardNormal {
 }
 
 #[cfg(feature = "alloc")]
-continuous!(PiecewiseConstant1D, PiecewiseLinear1D);
+continuous!(
+    PiecewiseConstant1D,
+    PiecewiseLinear1D,
+    IrregularPiecewiseLinear1D
+);
 
+macro_rules! planar {
+    ($($t:ident),*) => {$(
+        impl<F: Float> Distribution<F::Vec2> for $t<F> {
+            #[inline]
+            fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> F::Vec2 {
+                Sampler::sample(self, canonical_2d(rng))
+            }
+        }
+    )*};
+}
+
+planar!(Bilinear);
 #[cfg(feature = "alloc")]
-impl<F: Float> Distribution<F::Vec2> for PiecewiseConstant2D<F> {
+planar!(PiecewiseConstant2D, PiecewiseBilinear2D);
+
+/// A slice of a [`ConditionalBilinear2D`](crate::ConditionalBilinear2D) at one parameter
+/// vector.
+#[cfg(feature = "alloc")]
+impl<F: Float, const P: usize> Distribution<F::Vec2> for BilinearSlice<'_, F, P> {
     #[inline]
     fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> F::Vec2 {
-        let u = [canonical(rng), canonical(rng)];
-        Sampler::sample(self, u)
+        Sampler::sample(self, canonical_2d(rng))
     }
 }
 

@@ -58,6 +58,8 @@ extern crate std;
 
 mod beckmann;
 mod direction;
+#[cfg(feature = "rand")]
+pub mod distr;
 mod error;
 mod ggx;
 mod henyey_greenstein;
