@@ -156,9 +156,18 @@ impl Cdf {
 
     /// The bin `i` with `cdf[i] ≤ u < cdf[i+1]` for `u ∈ [0, 1)`, and the position of `u`
     /// inside it, `(u − cdf[i])/(cdf[i+1] − cdf[i]) ∈ [0, 1)`. Never a zero-mass bin.
-    /// Out-of-range or NaN `u` gives some bin, never a panic.
+    /// Out-of-range `u` is clamped into `[0, 1 − 2⁻⁵³]` and NaN read as 0, so every `u` gives a
+    /// bin of positive mass.
     #[inline]
     pub(crate) fn find(&self, u: f64) -> (usize, f64) {
+        // u is clamped into [0, 1 − 2⁻⁵³] (NaN to 0) first, so that a uniform outside [0, 1)
+        // (u = 1 is what pbrt-v4's and Mitsuba 3's own tests feed) still lands in a bin of
+        // positive mass: [0, 1, 0] at u = 1 used to return the last, empty bin.
+        let u = if u >= 0.0 {
+            crate::math::below_one(u)
+        } else {
+            0.0
+        };
         let n = self.len();
         let scaled = u * n as f64;
         let k = if scaled >= 0.0 {

@@ -356,3 +356,58 @@ fn tables_far_from_zero_invert_to_the_last_ulp() {
         assert_eq!((s.cdf(min), s.cdf(min + width)), (0.0, 1.0));
     }
 }
+
+/// A uniform outside [0, 1) (u = 1, as pbrt-v4's and Mitsuba 3's tests feed on purpose, u < 0,
+/// NaN) still reaches an outcome of positive probability: [0, 1, 0] at u = 1 used to return
+/// x = 2 with pdf 0, and x = 0 with pdf 0 at u = −1.
+#[test]
+fn tables_clamp_uniforms_outside_the_unit_interval() {
+    fn check<F: Float>() {
+        let values = [F::ZERO, F::ONE, F::ZERO];
+        let constant =
+            mc_inversion::PiecewiseConstant1D::<F>::new(&values, F::ZERO, F::from_f64(3.0))
+                .unwrap();
+        let linear = PiecewiseLinear1D::<F>::new(
+            &[F::ZERO, F::ZERO, F::ONE, F::ZERO, F::ZERO],
+            F::ZERO,
+            F::from_f64(4.0),
+        )
+        .unwrap();
+        let samplers: [&dyn ContinuousSampler<F>; 2] = [&constant, &linear];
+        for s in samplers {
+            for u in [
+                F::ONE,
+                F::TWO,
+                -F::ONE,
+                F::nan(),
+                F::infinity(),
+                F::neg_infinity(),
+            ] {
+                let x = s.sample(u);
+                assert!(
+                    s.pdf(x) > F::ZERO,
+                    "[{}] sample({u:?}) = {x:?} has pdf 0",
+                    F::NAME
+                );
+            }
+        }
+        let table = mc_inversion::PiecewiseConstant2D::<F>::new(
+            &[F::ZERO, F::ONE, F::ZERO, F::ZERO, F::ONE, F::ZERO],
+            3,
+            2,
+            [F::ZERO; 2],
+            [F::ONE; 2],
+        )
+        .unwrap();
+        for u in [[F::ONE, F::ONE], [-F::ONE, F::TWO], [F::nan(), F::nan()]] {
+            let p = table.sample(u);
+            assert!(
+                table.pdf(p) > F::ZERO,
+                "[{}] 2D sample({u:?}) has pdf 0",
+                F::NAME
+            );
+        }
+    }
+    check::<f32>();
+    check::<f64>();
+}
