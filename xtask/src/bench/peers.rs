@@ -51,6 +51,8 @@ pub enum Bench {
     Rng,
     /// `benches/exponential.rs`.
     Exponential,
+    /// `benches/distributions.rs`.
+    Distributions,
     /// `benches/sphere.rs`.
     Sphere,
     /// `benches/tables.rs`.
@@ -65,9 +67,10 @@ pub enum Bench {
 
 impl Bench {
     /// Every bench, in the order they are run.
-    pub const ALL: [Bench; 7] = [
+    pub const ALL: [Bench; 8] = [
         Bench::Rng,
         Bench::Exponential,
+        Bench::Distributions,
         Bench::Sphere,
         Bench::Tables,
         Bench::Sobol,
@@ -80,6 +83,7 @@ impl Bench {
         match self {
             Bench::Rng => "rng",
             Bench::Exponential => "exponential",
+            Bench::Distributions => "distributions",
             Bench::Sphere => "sphere",
             Bench::Tables => "tables",
             Bench::Sobol => "sobol",
@@ -180,6 +184,23 @@ pub const ROWS: &[Row] = &[
             "rand_distr_exp1_f64",
         ),
         target: 0.5,
+        direction: Direction::LowerIsBetter,
+    },
+    Row {
+        ours: "`StandardNormal` (inversion) scalar, RNG included",
+        peer: "`rand_distr::StandardNormal` (ziggurat)",
+        bench: Bench::Distributions,
+        f32: pair(
+            "normal_scalar",
+            "ours_standard_f32",
+            "rand_distr_standard_normal_f32",
+        ),
+        f64: pair(
+            "normal_scalar",
+            "ours_standard_f64",
+            "rand_distr_standard_normal_f64",
+        ),
+        target: 1.0,
         direction: Direction::LowerIsBetter,
     },
     Row {
