@@ -1,7 +1,8 @@
 use core::fmt;
 
-/// Everything a caller can get wrong when setting up an estimator.
+/// Everything a caller can get wrong when setting up an estimator or a light.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum EstimateError {
     /// A domain bound is NaN or infinite: dimension `dimension`, bounds `lower`, `upper`.
     NonFiniteDomain {
@@ -29,6 +30,59 @@ pub enum EstimateError {
     /// A light or direction parameter is invalid (not unit length, angular radius outside
     /// (0, π/2], or NaN).
     InvalidLight,
+    /// A light's radiance is negative, NaN or infinite. Valid: finite and ≥ 0.
+    InvalidRadiance {
+        /// The value given (for an environment map, the first offending pixel's).
+        radiance: f64,
+    },
+    /// A light's scalar parameter is out of range: `name` says which, `value` what was given.
+    /// Valid: a disk radius finite and > 0 with a finite area density 1/(πr²); a centre, normal
+    /// or direction finite, and a normal nonzero.
+    InvalidLightParameter {
+        /// Which parameter ("radius", "centre", "normal").
+        name: &'static str,
+        /// The value given (a vector's first non-finite coordinate, or its length).
+        value: f64,
+    },
+    /// A light's geometry was refused by its mc-hemisphere warp (degenerate triangle,
+    /// non-orthogonal rectangle edges, shading point on the light's plane, …); the warp's error
+    /// carries the offending value.
+    LightGeometry {
+        /// The warp's error.
+        error: mc_hemisphere::WarpError,
+    },
+    /// The shading point is on the plane of a disk light (distance `distance`), where the
+    /// light has no solid angle. Valid: a nonzero distance.
+    PointOnLightPlane {
+        /// The signed distance to the plane, as computed.
+        distance: f64,
+    },
+    /// The shading point is inside or on a sphere light (distance to the centre `distance`,
+    /// radius `radius`). Valid: distance > radius.
+    InsideSphereLight {
+        /// The distance from the shading point to the centre.
+        distance: f64,
+        /// The sphere's radius.
+        radius: f64,
+    },
+    /// An environment map's table was refused (wrong length, all black, …).
+    #[cfg(feature = "alloc")]
+    EnvironmentTable {
+        /// The table's error.
+        error: mc_inversion::InversionError,
+    },
+    /// A one-sample MIS selection probability is negative, NaN or infinite. Valid: finite, ≥ 0.
+    InvalidSelectionProbability {
+        /// The strategy's index.
+        index: usize,
+        /// The value given.
+        probability: f64,
+    },
+    /// One-sample MIS selection probabilities that do not sum to 1. Valid: within 10⁻⁵ of 1.
+    SelectionProbabilitiesSum {
+        /// Their sum.
+        sum: f64,
+    },
 }
 
 impl fmt::Display for EstimateError {
@@ -62,6 +116,32 @@ impl fmt::Display for EstimateError {
             Self::InvalidLight => write!(
                 f,
                 "light direction must be unit length and its angular radius in (0, π/2]"
+            ),
+            Self::InvalidRadiance { radiance } => {
+                write!(f, "radiance {radiance} must be finite and >= 0")
+            }
+            Self::InvalidLightParameter { name, value } => write!(
+                f,
+                "light parameter {name} = {value} is out of range (finite; a radius > 0, a nonzero normal)"
+            ),
+            Self::LightGeometry { error } => write!(f, "invalid light geometry: {error}"),
+            Self::PointOnLightPlane { distance } => write!(
+                f,
+                "the shading point is on the light's plane (distance {distance:e}); it must be off it"
+            ),
+            Self::InsideSphereLight { distance, radius } => write!(
+                f,
+                "the shading point is inside the sphere light (distance {distance} <= radius {radius})"
+            ),
+            #[cfg(feature = "alloc")]
+            Self::EnvironmentTable { error } => write!(f, "invalid environment map: {error}"),
+            Self::InvalidSelectionProbability { index, probability } => write!(
+                f,
+                "selection probability {index} = {probability} must be finite and >= 0"
+            ),
+            Self::SelectionProbabilitiesSum { sum } => write!(
+                f,
+                "selection probabilities sum to {sum}; they must sum to 1 (within 1e-5)"
             ),
         }
     }

@@ -7,7 +7,9 @@
 //! | [`UniformInterval`] | (b − a)/N Σ f(Xᵢ) on [a, b] |
 //! | [`UniformBox`] | V/N Σ f(Xᵢ) on an N-dimensional box |
 //! | [`ImportanceSampled`] | 1/N Σ f(Xᵢ)/p(Xᵢ) with any [`mc_core::Sampler`] |
-//! | [`DirectLighting`] | E = ∫_H L cos θ dω: uniform, cosine, light-cone, MIS |
+//! | [`DirectLighting`] | E = ∫_H L cos θ dω: uniform, cosine, any [`Light`], light + cosine MIS |
+//! | [`MultiSampleMis`], [`OneSampleMis`] | MIS over any number of strategies (Veach 1997, §9) |
+//! | [`SphereLight`], [`DiskLight`], [`RectangleLight`], [`TriangleLight`], `EnvironmentLight` | lights: sample, pdf (solid angle), radiance, invert |
 //! | [`StratifiedInterval`], [`Antithetic`], [`ControlVariate`] | variance reduction |
 //! | [`replicated`] | randomized QMC: R scrambles, a t-interval over replicates |
 //! | [`run_until`], `run_replicated_until` | adaptive stopping on a half-width target |
@@ -56,6 +58,7 @@ mod estimator;
 #[cfg(feature = "serde")]
 mod exact_float;
 mod lighting;
+mod lights;
 #[cfg(feature = "parallel")]
 pub mod parallel;
 mod replicated;
@@ -71,7 +74,13 @@ pub use error::EstimateError;
 pub use estimate::{ConfidenceInterval, Estimate};
 pub use estimator::{Estimator, ImportanceSampled, UniformBox, UniformInterval};
 pub use lighting::{
-    DirectLighting, LightingStrategy, MisHeuristic, SphereLight, balance_heuristic, power_heuristic,
+    DirectLighting, LightingStrategy, MisHeuristic, MultiSampleMis, OneSampleMis, SamplingStrategy,
+    balance_heuristic, balance_heuristic_n, power_heuristic, power_heuristic_n,
+};
+#[cfg(feature = "alloc")]
+pub use lights::EnvironmentLight;
+pub use lights::{
+    DiskLight, Light, LightSample, PolygonSampling, RectangleLight, SphereLight, TriangleLight,
 };
 pub use replicated::replicated;
 pub use special::{normal_quantile, student_t_quantile};
