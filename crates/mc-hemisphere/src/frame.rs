@@ -39,8 +39,11 @@ pub struct Frame<F: Float> {
 impl<F: Float> Frame<F> {
     /// The frame around a unit `normal` (Duff et al. 2017). The normal is not renormalized: a
     /// non-unit input gives a non-orthonormal frame, never a panic.
+    ///
+    /// Generic over the vector type so that the precision is inferred from the argument:
+    /// `Frame::from_normal(DVec3::Y)` is a `Frame<f64>` (`F::Vec3` alone would not name `F`).
     #[inline]
-    pub fn from_normal(normal: F::Vec3) -> Self {
+    pub fn from_normal<V: Vector3<F>>(normal: V) -> Self {
         let (x, y, z) = (normal.x(), normal.y(), normal.z());
         // sign(z) with −0 → −1, as a select (libm's copysign is an out-of-line call).
         let s = if z.is_sign_negative() {
@@ -55,7 +58,7 @@ impl<F: Float> Frame<F> {
         Self {
             tangent,
             bitangent,
-            normal,
+            normal: F::Vec3::new(x, y, z),
         }
     }
 

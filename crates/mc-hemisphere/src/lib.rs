@@ -69,7 +69,9 @@ pub use error::WarpError;
 pub use frame::Frame;
 pub use hemisphere::{CosineHemisphere, CosinePowerLobe, UniformHemisphere};
 pub use lat_long::{LatLong, solid_angle_to_uv_pdf, uv_to_solid_angle_pdf};
-pub use mc_core::Sampler;
+/// The traits every warp here implements, and glam (the vector types), re-exported so that
+/// depending on this crate alone is enough.
+pub use mc_core::{Float, Sampler, Vector2, Vector3, glam};
 pub use sphere::{UniformCone, UniformSphere};
 pub use spherical::{
     area_to_solid_angle_pdf, cos_theta, disk_to_hemisphere_pdf, hemisphere_to_disk_pdf,
@@ -78,8 +80,6 @@ pub use spherical::{
 pub use spherical_rectangle::SphericalRectangle;
 pub use spherical_triangle::SphericalTriangle;
 pub use triangle::{TriangleSurface, UniformTriangle};
-
-use mc_core::Float;
 
 /// Clamps a computed uniform into `[0, ONE_MINUS_EPSILON]`; NaN propagates.
 #[inline]

@@ -116,10 +116,10 @@ extern crate std;
 mod analytic;
 mod bilinear;
 mod error;
-mod math;
-mod reservoir;
 mod logistic;
+mod math;
 mod normal;
+mod reservoir;
 
 #[cfg(feature = "alloc")]
 mod alias;
@@ -138,9 +138,12 @@ pub mod distr;
 pub use analytic::{Exponential, Linear, Tent, TruncatedExponential};
 pub use bilinear::Bilinear;
 pub use error::InversionError;
-pub use reservoir::WeightedReservoir;
 pub use logistic::{Logistic, TrimmedLogistic};
+/// The traits every sampler here implements, and glam (for the 2D tables' points), re-exported
+/// so that depending on this crate alone is enough.
+pub use mc_core::{Float, Sampler, glam};
 pub use normal::{LogNormal, Normal, StandardNormal};
+pub use reservoir::WeightedReservoir;
 
 #[cfg(feature = "alloc")]
 pub use alias::AliasTable;
@@ -152,8 +155,6 @@ pub use irregular::IrregularPiecewiseLinear1D;
 pub use piecewise_constant::{PiecewiseConstant1D, PiecewiseConstant2D};
 #[cfg(feature = "alloc")]
 pub use piecewise_linear::PiecewiseLinear1D;
-
-use mc_core::{Float, Sampler};
 
 /// A 1D continuous distribution sampled by inversion: a [`Sampler`] from one uniform to one
 /// value, with its CDF and its support.

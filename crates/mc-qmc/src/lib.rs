@@ -65,11 +65,11 @@ pub use halton::{
 };
 pub use independent::{Independent, IndependentSource};
 pub use kronecker::{KRONECKER_MAX_DIMENSIONS, Kronecker};
+/// The traits this crate implements, re-exported so that depending on it alone is enough.
+pub use mc_core::{Float, UniformSource};
 pub use sequence::{Sequence, SequenceCursor};
 pub use sobol::{OwenSobol, SOBOL_DIMENSIONS, SOBOL_POINTS, Sobol, SobolScramble};
 pub use stratified::{LatinHypercube, Stratified};
-
-use mc_core::Float;
 
 /// A point set in `[0, 1)^s` with random access by sample index and dimension.
 ///

@@ -71,7 +71,9 @@ pub use beckmann::{Beckmann, BeckmannVisibleNormals};
 pub use error::ScatterError;
 pub use ggx::{Ggx, GgxVisibleNormals};
 pub use henyey_greenstein::HenyeyGreenstein;
-pub use mc_core::Sampler;
+/// The traits every lobe here implements, and glam (the vector types), re-exported so that
+/// depending on this crate alone is enough.
+pub use mc_core::{Float, Sampler, Vector3, glam};
 pub use microfacet::{MicrofacetReflection, VisibleNormals, reflect};
 pub use von_mises_fisher::VonMisesFisher;
 
