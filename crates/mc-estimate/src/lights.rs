@@ -2,25 +2,7 @@
 //! along it and its solid-angle density), the density of any direction, the radiance of any
 //! direction, and the inverse of the sampling.
 //!
-//! **Frame.** Every light is built *relative to one shading point, in its shading frame*: the
-//! shading point is the origin and its normal is +z, as in the rest of
-//! [`DirectLighting`](crate::DirectLighting). Positions (a disk's centre, a rectangle's corner,
-//! a triangle's vertices) are the world positions minus the shading point, expressed in that
-//! frame (see [`mc_hemisphere::Frame::to_local`]); build the light anew for each shading point
-//! (a few dozen flops; the environment light instead keeps its table and is re-aimed with
-//! [`EnvironmentLight::set_orientation`]). Directions below the horizon are not special to a
-//! light: it samples the whole of itself, and the estimator drops the terms with cos θ ≤ 0.
-//!
-//! | light | sampling | density (solid angle) |
-//! |---|---|---|
-//! | [`SphereLight`] | uniform in its cone | 1/(2π(1 − cos α)) |
-//! | [`DiskLight`] | uniform by area (concentric map) | d²/(πr² · \|cos θ_light\|) |
-//! | [`RectangleLight`] | by area, or uniform in solid angle ([`SphericalRectangle`]) | d²/(A · \|cos θ_light\|), or 1/Ω |
-//! | [`TriangleLight`] | by area, or uniform in solid angle ([`SphericalTriangle`]) | d²/(A · \|cos θ_light\|), or 1/Ω |
-//! | [`EnvironmentLight`] | ∝ radiance · sin θ over the pixels | p_uv/(2π² sin θ) |
-//!
-//! Area lights (disk, rectangle, triangle) emit their radiance from **both** faces: a
-//! one-sided light seen from behind contributes nothing, so skip it before building it.
+//! See [`Light`] for the frame every light is built in.
 
 use mc_core::{Float, Sampler, Vector2, Vector3};
 use mc_hemisphere::{
@@ -42,6 +24,26 @@ pub struct LightSample<F: Float> {
 }
 
 /// A light as seen from one shading point (the origin of the shading frame, normal +z).
+///
+/// **Frame.** Every light is built *relative to one shading point, in its shading frame*: the
+/// shading point is the origin and its normal is +z, as in the rest of
+/// [`DirectLighting`](crate::DirectLighting). Positions (a disk's centre, a rectangle's corner,
+/// a triangle's vertices) are the world positions minus the shading point, expressed in that
+/// frame (see [`mc_hemisphere::Frame::to_local`]); build the light anew for each shading point
+/// (a few dozen flops; the environment light instead keeps its table and is re-aimed with
+/// [`EnvironmentLight::set_orientation`]). Directions below the horizon are not special to a
+/// light: it samples the whole of itself, and the estimator drops the terms with cos θ ≤ 0.
+///
+/// | light | sampling | density (solid angle) |
+/// |---|---|---|
+/// | [`SphereLight`] | uniform in its cone | 1/(2π(1 − cos α)) |
+/// | [`DiskLight`] | uniform by area (concentric map) | d²/(πr² · \|cos θ_light\|) |
+/// | [`RectangleLight`] | by area, or uniform in solid angle ([`SphericalRectangle`]) | d²/(A · \|cos θ_light\|), or 1/Ω |
+/// | [`TriangleLight`] | by area, or uniform in solid angle ([`SphericalTriangle`]) | d²/(A · \|cos θ_light\|), or 1/Ω |
+/// | [`EnvironmentLight`] | ∝ radiance · sin θ over the pixels | p_uv/(2π² sin θ) |
+///
+/// Area lights (disk, rectangle, triangle) emit their radiance from **both** faces: a
+/// one-sided light seen from behind contributes nothing, so skip it before building it.
 ///
 /// Contract (tested for every light here):
 /// - `sample(u)` is `None` or a finite unit direction with a finite density > 0, for every
@@ -133,7 +135,13 @@ fn area_sample_density<F: Float>(area_density: F, distance: F, height: F) -> F {
 #[inline]
 fn area_direction_density<F: Float>(area_density: F, cosine: F, height: F) -> F {
     let distance = height / cosine;
-    area_density * distance * distance / cosine
+    let density = area_density * distance * distance / cosine;
+    // Where the density overflows, `sample` returns `None`: the direction is never drawn.
+    if density.is_finite() {
+        density
+    } else {
+        F::ZERO
+    }
 }
 
 /// A spherical light seen from the shading point: the unit direction to its centre (shading

@@ -171,6 +171,7 @@ fn check_strategies<F: Float, Li: Light<F>>(light: &Li, exact: f64, seed: u64, l
     let cosine_only = DirectLighting::new(LightingStrategy::CosineHemisphere, radiance)
         .estimate(&mut Pcg32::new(seed, 2), N);
     let mut worst: f64 = 0.0;
+    let mut z: f64 = 0.0;
     for (name, e) in [("light", &light_only), ("cosine", &cosine_only)] {
         assert!(
             within_5_sigma(e, exact, slack),
@@ -179,6 +180,7 @@ fn check_strategies<F: Float, Li: Light<F>>(light: &Li, exact: f64, seed: u64, l
         );
         assert_eq!(e.non_finite, 0);
         worst = worst.max((e.value - exact).abs());
+        z = z.max(e.z_score(exact).abs());
     }
     let bound = 1.25 * term_variance(&light_only).max(term_variance(&cosine_only)) + 1e-12;
     for heuristic in [MisHeuristic::Balance, MisHeuristic::Power] {
@@ -196,7 +198,12 @@ fn check_strategies<F: Float, Li: Light<F>>(light: &Li, exact: f64, seed: u64, l
             term_variance(&mis)
         );
         worst = worst.max((mis.value - exact).abs());
+        z = z.max(mis.z_score(exact).abs());
     }
+    println!(
+        "{label} {}: exact {exact:.6}, largest |error| {worst:.2e}, largest |z| {z:.2}",
+        F::NAME
+    );
     worst
 }
 
