@@ -78,7 +78,11 @@ impl core::fmt::Display for Estimate {
                 6
             }
         });
-        write!(f, "{:.*} ± {:.*} (95%)", digits, self.value, digits, half_width)?;
+        write!(
+            f,
+            "{:.*} ± {:.*} (95%)",
+            digits, self.value, digits, half_width
+        )?;
         if self.non_finite > 0 {
             write!(f, ", {} non-finite terms left out", self.non_finite)?;
         }

@@ -29,7 +29,13 @@ fn cbor<T: serde::Serialize + serde::de::DeserializeOwned>(value: &T) -> T {
 }
 
 fn bits(e: &Estimate) -> (u64, u64, u64, u64, u64) {
-    (e.value.to_bits(), e.variance_of_mean.to_bits(), e.samples, e.degrees_of_freedom, e.non_finite)
+    (
+        e.value.to_bits(),
+        e.variance_of_mean.to_bits(),
+        e.samples,
+        e.degrees_of_freedom,
+        e.non_finite,
+    )
 }
 
 #[test]
@@ -70,6 +76,9 @@ fn empty_and_single_sample_states_round_trip() {
 fn plain_numbers_are_still_read() {
     let text = r#"{"value":1.5,"variance_of_mean":"inf","samples":1,"degrees_of_freedom":0,"non_finite":0}"#;
     let estimate: Estimate = serde_json::from_str(text).expect("numbers and strings both read");
-    assert_eq!((estimate.value, estimate.variance_of_mean), (1.5, f64::INFINITY));
+    assert_eq!(
+        (estimate.value, estimate.variance_of_mean),
+        (1.5, f64::INFINITY)
+    );
     assert!(serde_json::from_str::<Estimate>(&text.replace("\"inf\"", "\"wide\"")).is_err());
 }

@@ -274,7 +274,12 @@ fn bounded_integers_are_uniform() {
     }
     let expected = [n as f64 / 6.0; 6];
     let outcome = mc_validate::stats::chi2::chi2_test(&counts, &expected, 0.0);
-    assert!(outcome.p_value > 1e-6, "χ² = {}, p = {}", outcome.statistic, outcome.p_value);
+    assert!(
+        outcome.p_value > 1e-6,
+        "χ² = {}, p = {}",
+        outcome.statistic,
+        outcome.p_value
+    );
 }
 
 #[test]
