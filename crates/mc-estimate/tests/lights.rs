@@ -109,9 +109,23 @@ fn random_unit(rng: &mut Pcg32) -> DVec3 {
 /// Polygons for the exact tests: the two reference ones, then random ones (some partly or
 /// wholly below the horizon), as (corner, edge_x, edge_y) rectangles and triangles.
 fn rectangles() -> Vec<[DVec3; 3]> {
-    let mut list = vec![[DVec3::new(-0.5, -0.5, 1.0), DVec3::X, DVec3::Y]];
+    let mut list = vec![
+        [DVec3::new(-0.5, -0.5, 1.0), DVec3::X, DVec3::Y],
+        // Vertical, half below the horizon.
+        [DVec3::new(-0.5, 0.8, -0.5), DVec3::X, DVec3::Z],
+        // Wholly below: E = 0 exactly.
+        [DVec3::new(-0.5, -0.5, -1.0), DVec3::X, DVec3::Y],
+        // Tiny: Ω ≈ 10⁻¹⁰ sr. Its MIS estimates come out 3·10⁻¹¹ low (relative) but within the
+        // absolute slack: the light samples carry the weight 1 − p_cos/p_light, and the cosine
+        // samples that would make up the rest hit it with probability ~10⁻¹¹.
+        [
+            DVec3::new(-0.5e-5, -0.5e-5, 1.0),
+            DVec3::X * 1e-5,
+            DVec3::Y * 1e-5,
+        ],
+    ];
     let mut rng = Pcg32::new(2026, 14);
-    while list.len() < 7 {
+    while list.len() < 10 {
         let a = random_unit(&mut rng);
         let b = random_unit(&mut rng);
         let b = (b - a * a.dot(b)).normalize();
@@ -133,13 +147,27 @@ fn rectangles() -> Vec<[DVec3; 3]> {
 }
 
 fn triangles() -> Vec<[DVec3; 3]> {
-    let mut list = vec![[
-        DVec3::Z,
-        DVec3::new(1.0, 0.0, 1.0),
-        DVec3::new(0.0, 1.0, 1.0),
-    ]];
+    let mut list = vec![
+        [
+            DVec3::Z,
+            DVec3::new(1.0, 0.0, 1.0),
+            DVec3::new(0.0, 1.0, 1.0),
+        ],
+        // Straddling the horizon.
+        [
+            DVec3::new(0.5, -0.5, -0.3),
+            DVec3::new(0.5, 0.5, -0.3),
+            DVec3::new(0.3, 0.0, 0.6),
+        ],
+        // pbrt-v4 #211: a triangle covering nearly the whole hemisphere.
+        [
+            DVec3::new(-200.0, -200.0, 1.0),
+            DVec3::new(200.0, -200.0, 1.0),
+            DVec3::new(0.0, 300.0, 1.0),
+        ],
+    ];
     let mut rng = Pcg32::new(2026, 41);
-    while list.len() < 7 {
+    while list.len() < 9 {
         let p: [DVec3; 3] = core::array::from_fn(|_| {
             DVec3::new(
                 2.0 * rng.uniform::<f64>() - 1.0,
@@ -172,7 +200,14 @@ fn check_strategies<F: Float, Li: Light<F>>(light: &Li, exact: f64, seed: u64, l
         .estimate(&mut Pcg32::new(seed, 2), N);
     let mut worst: f64 = 0.0;
     let mut z: f64 = 0.0;
-    for (name, e) in [("light", &light_only), ("cosine", &cosine_only)] {
+    // A light of 10⁻¹⁰ sr is (almost surely) never hit by 8000 cosine samples: their estimate
+    // is 0, correctly, but not within 5σ̂ = 0 of E; only the light sampling is checked then.
+    let checked: &[(&str, &Estimate)] = if cosine_only.value == 0.0 && exact > 0.0 && exact < 1e-6 {
+        &[("light", &light_only)]
+    } else {
+        &[("light", &light_only), ("cosine", &cosine_only)]
+    };
+    for &(name, e) in checked {
         assert!(
             within_5_sigma(e, exact, slack),
             "{label} {} {name}: {e:?} vs {exact}",
@@ -180,7 +215,9 @@ fn check_strategies<F: Float, Li: Light<F>>(light: &Li, exact: f64, seed: u64, l
         );
         assert_eq!(e.non_finite, 0);
         worst = worst.max((e.value - exact).abs());
-        z = z.max(e.z_score(exact).abs());
+        if e.standard_error() > 0.0 {
+            z = z.max(e.z_score(exact).abs());
+        }
     }
     let bound = 1.25 * term_variance(&light_only).max(term_variance(&cosine_only)) + 1e-12;
     for heuristic in [MisHeuristic::Balance, MisHeuristic::Power] {
@@ -198,11 +235,14 @@ fn check_strategies<F: Float, Li: Light<F>>(light: &Li, exact: f64, seed: u64, l
             term_variance(&mis)
         );
         worst = worst.max((mis.value - exact).abs());
-        z = z.max(mis.z_score(exact).abs());
+        if mis.standard_error() > 0.0 {
+            z = z.max(mis.z_score(exact).abs());
+        }
     }
     println!(
-        "{label} {}: exact {exact:.6}, largest |error| {worst:.2e}, largest |z| {z:.2}",
-        F::NAME
+        "{label} {}: exact {exact:.6e}, largest |error| {worst:.2e} (relative {:.1e}), largest |z| {z:.2}",
+        F::NAME,
+        worst / exact.max(f64::MIN_POSITIVE)
     );
     worst
 }
