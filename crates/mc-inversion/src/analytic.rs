@@ -24,7 +24,11 @@ fn check_finite_positive<F: Float>(name: &'static str, value: F) -> Result<f64, 
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(InversionError::InvalidParameter { name, value: v })
+        Err(InversionError::InvalidParameter {
+            name,
+            value: v,
+            requirement: "must be finite and > 0",
+        })
     }
 }
 
@@ -85,6 +89,7 @@ impl<F: Float> Exponential<F> {
             return Err(InversionError::InvalidParameter {
                 name: "rate",
                 value: rate.into_f64(),
+                requirement: "must be finite and > 0, with a finite largest sample of positive density",
             });
         }
         Ok(Self {
@@ -219,6 +224,7 @@ impl<F: Float> TruncatedExponential<F> {
             return Err(InversionError::InvalidParameter {
                 name: "rate",
                 value: rate64,
+                requirement: "must be finite and ≥ 0",
             });
         }
         let max64 = check_finite_positive("max", max)?;
@@ -242,6 +248,7 @@ impl<F: Float> TruncatedExponential<F> {
             return Err(InversionError::InvalidParameter {
                 name: "rate",
                 value: rate64,
+                requirement: "must keep the density finite and positive on [0, max] in this precision",
             });
         }
         Ok(sampler)
@@ -368,7 +375,11 @@ impl<F: Float> Linear<F> {
             if v.is_finite() && v >= 0.0 {
                 Ok(v)
             } else {
-                Err(InversionError::InvalidParameter { name, value: v })
+                Err(InversionError::InvalidParameter {
+                    name,
+                    value: v,
+                    requirement: "must be finite and ≥ 0",
+                })
             }
         };
         let (a64, b64) = (check("a", a)?, check("b", b)?);
@@ -394,6 +405,7 @@ impl<F: Float> Linear<F> {
             _ => Err(InversionError::InvalidParameter {
                 name: if a64 == 0.0 { "b" } else { "a" },
                 value: if a64 == 0.0 { b64 } else { a64 },
+                requirement: "must keep the density finite and positive over [0, 1] in this precision",
             }),
         }
     }
@@ -503,6 +515,7 @@ impl<F: Float> Tent<F> {
             _ => Err(InversionError::InvalidParameter {
                 name: "radius",
                 value: radius64,
+                requirement: "must be finite and > 0, with a finite peak density",
             }),
         }
     }

@@ -5,6 +5,7 @@ use core::fmt;
 /// Everything a caller can get wrong when building a sampler. Every constructor returns
 /// `Result<_, InversionError>`; no constructor panics or silently repairs its input.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum InversionError {
     /// The table has no entries.
     EmptyTable,
@@ -64,6 +65,8 @@ pub enum InversionError {
         name: &'static str,
         /// Its value, widened to f64.
         value: f64,
+        /// What a valid value is ("must be finite and > 0").
+        requirement: &'static str,
     },
     /// An irregular table's positions and values differ in length (one value per position).
     NodeCountMismatch {
@@ -116,44 +119,54 @@ impl fmt::Display for InversionError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Self::EmptyTable => f.write_str("the table is empty"),
-            Self::TooFewEntries { minimum, found } => {
-                write!(
-                    f,
-                    "the table has {found} entries, at least {minimum} are needed"
-                )
-            }
+            Self::TooFewEntries { minimum, found } => write!(
+                f,
+                "the table has {}, at least {minimum} are needed",
+                Count(found, "entry", "entries")
+            ),
             Self::InvalidEntry { index, value } => write!(
                 f,
-                "table entry {index} is {value}: entries must be finite and non-negative"
+                "table entry {index} is {}: entries must be finite and ≥ 0",
+                Readable(value)
             ),
             Self::AllZero => f.write_str("every entry is zero: the density cannot be normalized"),
             Self::SumOverflow => f.write_str("the sum of the entries overflows f64"),
             Self::IntegralNotRepresentable { integral } => write!(
                 f,
-                "the table's integral (bin size × sum of entries) is {integral} in f64: rescale the entries or the domain"
+                "the table's integral (bin size × sum of entries) is {} in f64: rescale the entries or the domain",
+                Readable(integral)
             ),
             Self::SizeOverflow => f.write_str("the table size overflows usize"),
             Self::LengthMismatch { expected, found } => write!(
                 f,
-                "the table has {found} entries but width × height is {expected}"
+                "the table has {} but its dimensions need {expected}",
+                Count(found, "entry", "entries")
             ),
             Self::InvalidDomain { min, max } => write!(
                 f,
-                "the domain [{min}, {max}] must be finite with min < max, and wide enough for the density to be finite"
+                "the domain [{}, {}] must be finite with min < max, and wide enough for the density to be finite",
+                Readable(min),
+                Readable(max)
             ),
             Self::UnrepresentableBin { index } => write!(
                 f,
                 "bin {index} has positive mass but no representable value inside it"
             ),
-            Self::InvalidParameter { name, value } => {
-                write!(f, "parameter `{name}` = {value} is out of range")
-            }
+            Self::InvalidParameter {
+                name,
+                value,
+                requirement,
+            } => write!(f, "`{name}` = {}: {requirement}", Readable(value)),
             Self::NodeCountMismatch { positions, values } => write!(
                 f,
                 "{positions} positions but {values} values: there must be one value per position"
             ),
             Self::InvalidPosition { index, value } => {
-                write!(f, "position {index} is {value}: positions must be finite")
+                write!(
+                    f,
+                    "position {index} is {}: positions must be finite",
+                    Readable(value)
+                )
             }
             Self::PositionsNotIncreasing {
                 index,
@@ -161,24 +174,52 @@ impl fmt::Display for InversionError {
                 value,
             } => write!(
                 f,
-                "position {index} is {value}, not above the previous {previous}: positions must strictly increase"
+                "position {index} is {}, not above the previous {}: positions must strictly increase",
+                Readable(value),
+                Readable(previous)
             ),
             Self::InvalidConditionalParameter { axis, index, value } => write!(
                 f,
-                "value {index} of conditional parameter {axis} is {value}: each axis's values must be finite and strictly increasing"
+                "value {index} of conditional parameter {axis} is {}: each axis's values must be finite and strictly increasing",
+                Readable(value)
             ),
             Self::ZeroSlice { slice } => {
                 write!(f, "every entry of slice {slice} is zero: it has no density")
             }
             Self::InvalidWeight { index, value } => write!(
                 f,
-                "item {index} has weight {value}: weights must be finite and non-negative"
+                "item {index} has weight {}: weights must be finite and ≥ 0",
+                Readable(value)
             ),
         }
     }
 }
 
 impl core::error::Error for InversionError {}
+
+/// A number as a person reads it: `0`, `2.5`, `1e-45` (not `0e0` or 45 zeros), `inf`, `NaN`.
+pub(crate) struct Readable(pub(crate) f64);
+
+impl fmt::Display for Readable {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
+    }
+}
+
+/// `1 entry`, `2 entries`.
+struct Count(usize, &'static str, &'static str);
+
+impl fmt::Display for Count {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let Count(n, one, many) = *self;
+        write!(f, "{n} {}", if n == 1 { one } else { many })
+    }
+}
 
 /// The integral h·Σv, or a typed error when f64 cannot hold it.
 #[cfg(feature = "alloc")]

@@ -120,12 +120,14 @@ impl<F: Float> Logistic<F> {
             return Err(InversionError::InvalidParameter {
                 name: "mean",
                 value: mean64,
+                requirement: "must be finite",
             });
         }
         let scale64 = scale.into_f64();
         let invalid = InversionError::InvalidParameter {
             name: "scale",
             value: scale64,
+            requirement: "must be finite and > 0",
         };
         if !(scale64.is_finite() && scale64 > 0.0) {
             return Err(invalid);
@@ -272,6 +274,7 @@ impl<F: Float> TrimmedLogistic<F> {
         let invalid_scale = InversionError::InvalidParameter {
             name: "scale",
             value: scale64,
+            requirement: "must be finite and > 0",
         };
         if !(scale64.is_finite() && scale64 > 0.0) {
             return Err(invalid_scale);

@@ -312,7 +312,11 @@ fn check_finite(name: &'static str, value: f64) -> Result<f64, InversionError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(InversionError::InvalidParameter { name, value })
+        Err(InversionError::InvalidParameter {
+            name,
+            value,
+            requirement: "must be finite",
+        })
     }
 }
 
@@ -320,7 +324,11 @@ fn check_finite_positive(name: &'static str, value: f64) -> Result<f64, Inversio
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(InversionError::InvalidParameter { name, value })
+        Err(InversionError::InvalidParameter {
+            name,
+            value,
+            requirement: "must be finite and > 0",
+        })
     }
 }
 
@@ -465,6 +473,7 @@ impl<F: Float> Normal<F> {
             return Err(InversionError::InvalidParameter {
                 name: "sigma",
                 value: sigma64,
+                requirement: "must be > 0 and small enough that the extreme samples and the peak density are finite",
             });
         }
         Ok(normal)
@@ -622,6 +631,7 @@ impl<F: Float> LogNormal<F> {
             return Err(InversionError::InvalidParameter {
                 name: "sigma",
                 value: sigma64,
+                requirement: "must be > 0 and small enough that the extreme samples and the peak density are finite",
             });
         }
         Ok(log_normal)

@@ -1486,7 +1486,8 @@ fn conditional_errors<F: Float>() {
         ConditionalBilinear2D::<F, 4>::new(&ones, 2, 2, lo, hi, [&two[..1]; 4]),
         Err(InversionError::InvalidParameter {
             name: "P",
-            value: 4.0
+            value: 4.0,
+            requirement: "at most 3 conditional parameters",
         })
     );
     // P = 0 is a single PiecewiseBilinear2D.

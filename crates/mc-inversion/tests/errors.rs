@@ -5,12 +5,37 @@ use mc_inversion::{
     PiecewiseLinear1D, Tent, TruncatedExponential,
 };
 
+/// An `InvalidParameter` to compare with: [`assert_error`] compares these by name and value only
+/// (the requirement text is checked to be there, not word for word).
 fn parameter(name: &'static str, value: f64) -> InversionError {
-    InversionError::InvalidParameter { name, value }
+    InversionError::InvalidParameter {
+        name,
+        value,
+        requirement: "",
+    }
 }
 
 fn assert_error<T: core::fmt::Debug>(result: Result<T, InversionError>, expected: InversionError) {
     let error = result.unwrap_err();
+    if let (
+        InversionError::InvalidParameter {
+            name,
+            value,
+            requirement,
+        },
+        InversionError::InvalidParameter {
+            name: expected_name,
+            value: expected_value,
+            ..
+        },
+    ) = (error, expected)
+    {
+        assert_eq!(name, expected_name);
+        assert!(value == expected_value || (value.is_nan() && expected_value.is_nan()));
+        assert!(!requirement.is_empty());
+        assert!(error.to_string().contains(requirement), "{error}");
+        return;
+    }
     // NaN values compare by their Display.
     assert_eq!(format!("{error}"), format!("{expected}"));
     assert_eq!(
@@ -212,48 +237,48 @@ fn unrepresentable_bin() {
 
 #[test]
 fn invalid_parameter_names_the_parameter() {
-    assert_eq!(Exponential::<f32>::new(0.0), Err(parameter("rate", 0.0)));
-    assert_eq!(Exponential::<f64>::new(-1.0), Err(parameter("rate", -1.0)));
-    assert_eq!(
+    assert_error(Exponential::<f32>::new(0.0), parameter("rate", 0.0));
+    assert_error(Exponential::<f64>::new(-1.0), parameter("rate", -1.0));
+    assert_error(
         Exponential::<f64>::new(f64::INFINITY),
-        Err(parameter("rate", f64::INFINITY))
+        parameter("rate", f64::INFINITY),
     );
     assert_error(
         Exponential::<f32>::new(f32::NAN),
         parameter("rate", f64::NAN),
     );
     // So small that ln(2²⁴)/λ overflows f32.
-    assert_eq!(
+    assert_error(
         Exponential::<f32>::new(1e-38),
-        Err(parameter("rate", 1e-38f32 as f64))
+        parameter("rate", 1e-38f32 as f64),
     );
-    assert_eq!(
+    assert_error(
         TruncatedExponential::<f64>::new(-1.0, 1.0),
-        Err(parameter("rate", -1.0))
+        parameter("rate", -1.0),
     );
-    assert_eq!(
+    assert_error(
         TruncatedExponential::<f64>::new(f64::INFINITY, 1.0),
-        Err(parameter("rate", f64::INFINITY))
+        parameter("rate", f64::INFINITY),
     );
-    assert_eq!(
+    assert_error(
         TruncatedExponential::<f32>::new(1.0, 0.0),
-        Err(parameter("max", 0.0))
+        parameter("max", 0.0),
     );
     assert_error(
         TruncatedExponential::<f64>::new(1.0, f64::NAN),
         parameter("max", f64::NAN),
     );
-    assert_eq!(Linear::<f64>::new(-1.0, 1.0), Err(parameter("a", -1.0)));
-    assert_eq!(
+    assert_error(Linear::<f64>::new(-1.0, 1.0), parameter("a", -1.0));
+    assert_error(
         Linear::<f32>::new(1.0, f32::INFINITY),
-        Err(parameter("b", f64::INFINITY))
+        parameter("b", f64::INFINITY),
     );
-    assert_eq!(Tent::<f64>::new(0.0), Err(parameter("radius", 0.0)));
-    assert_eq!(Tent::<f32>::new(-2.0), Err(parameter("radius", -2.0)));
+    assert_error(Tent::<f64>::new(0.0), parameter("radius", 0.0));
+    assert_error(Tent::<f32>::new(-2.0), parameter("radius", -2.0));
     // The tent's peak 1/r overflows f32.
-    assert_eq!(
+    assert_error(
         Tent::<f32>::new(1e-39),
-        Err(parameter("radius", 1e-39f32 as f64))
+        parameter("radius", 1e-39f32 as f64),
     );
 }
 
@@ -281,6 +306,7 @@ fn every_variant_displays() {
         InversionError::InvalidParameter {
             name: "rate",
             value: 0.0,
+            requirement: "must be finite and > 0",
         },
     ];
     for error in all {
@@ -333,4 +359,22 @@ fn integral_not_representable() {
         )
         .contains("integral")
     );
+}
+
+/// Messages say what a valid value is, count in the right number, and print numbers as a person
+/// reads them (not "1 entries", "0e0" or 45 zeros).
+#[test]
+fn messages_are_readable() {
+    let rate = Exponential::<f64>::new(-2.0).unwrap_err().to_string();
+    assert_eq!(rate, "`rate` = -2: must be finite and > 0");
+    let one = PiecewiseLinear1D::<f32>::new(&[1.0], 0.0, 1.0)
+        .unwrap_err()
+        .to_string();
+    assert!(one.contains("has 1 entry,"), "{one}");
+    let tiny = PiecewiseConstant1D::<f32>::new(&[1.0, -1e-45], 0.0, 1.0)
+        .unwrap_err()
+        .to_string();
+    assert!(tiny.contains("e-45:") && !tiny.contains("0000"), "{tiny}");
+    let zero = InversionError::InvalidDomain { min: 0.0, max: 0.0 }.to_string();
+    assert!(zero.contains("[0, 0]"), "{zero}");
 }

@@ -791,11 +791,34 @@ fn f32_matches_f64() {
 // ---------------------------------------------------------------------------------------------
 // Parameters.
 
+/// `result` is `InvalidParameter` naming `name` with `value` (NaN matches NaN), and its message
+/// names both and says what a valid value is.
+#[track_caller]
+fn assert_invalid<T: core::fmt::Debug>(result: Result<T, InversionError>, name: &str, value: f64) {
+    match result {
+        Err(InversionError::InvalidParameter {
+            name: found,
+            value: found_value,
+            requirement,
+        }) => {
+            assert_eq!(found, name);
+            assert!(
+                found_value == value || (found_value.is_nan() && value.is_nan()),
+                "{found_value} vs {value}"
+            );
+            assert!(
+                requirement.starts_with("must") || requirement.starts_with("at most"),
+                "{requirement}"
+            );
+        }
+        other => panic!("expected InvalidParameter `{name}` = {value}, got {other:?}"),
+    }
+}
+
 #[test]
 fn typed_errors() {
-    let invalid = |name: &'static str, value: f64| InversionError::InvalidParameter { name, value };
     for sigma in [0.0, -1.0, f64::INFINITY, 1e307, 5e-324] {
-        assert_eq!(Normal::<f64>::new(0.0, sigma), Err(invalid("sigma", sigma)));
+        assert_invalid(Normal::<f64>::new(0.0, sigma), "sigma", sigma);
     }
     assert!(matches!(
         Normal::<f64>::new(f64::NAN, 1.0),
@@ -805,38 +828,25 @@ fn typed_errors() {
         Normal::<f64>::new(0.0, f64::NAN),
         Err(InversionError::InvalidParameter { name: "sigma", .. })
     ));
-    assert_eq!(
+    assert_invalid(
         Normal::<f64>::new(f64::INFINITY, 1.0),
-        Err(invalid("mean", f64::INFINITY))
+        "mean",
+        f64::INFINITY,
     );
     // f32: 14.2σ overflows at σ = 3e37; the peak density overflows below σ ≈ 1.2e-39.
-    assert_eq!(
-        Normal::<f32>::new(0.0, 3e37),
-        Err(invalid("sigma", f64::from(3e37f32)))
-    );
-    assert_eq!(
-        Normal::<f32>::new(0.0, 1e-40),
-        Err(invalid("sigma", f64::from(1e-40f32)))
-    );
+    assert_invalid(Normal::<f32>::new(0.0, 3e37), "sigma", f64::from(3e37f32));
+    assert_invalid(Normal::<f32>::new(0.0, 1e-40), "sigma", f64::from(1e-40f32));
     assert!(Normal::<f32>::new(0.0, 1e37).is_ok() && Normal::<f32>::new(0.0, 1e-38).is_ok());
     // Log-normal.
-    assert_eq!(
+    assert_invalid(
         LogNormal::<f64>::new(f64::INFINITY, 1.0),
-        Err(invalid("mu", f64::INFINITY))
+        "mu",
+        f64::INFINITY,
     );
-    assert_eq!(LogNormal::<f64>::new(0.0, 0.0), Err(invalid("sigma", 0.0)));
-    assert_eq!(
-        LogNormal::<f64>::new(0.0, 100.0),
-        Err(invalid("sigma", 100.0))
-    );
-    assert_eq!(
-        LogNormal::<f32>::new(0.0, 20.0),
-        Err(invalid("sigma", 20.0))
-    );
-    assert_eq!(
-        LogNormal::<f64>::new(705.0, 1.0),
-        Err(invalid("sigma", 1.0))
-    );
+    assert_invalid(LogNormal::<f64>::new(0.0, 0.0), "sigma", 0.0);
+    assert_invalid(LogNormal::<f64>::new(0.0, 100.0), "sigma", 100.0);
+    assert_invalid(LogNormal::<f32>::new(0.0, 20.0), "sigma", 20.0);
+    assert_invalid(LogNormal::<f64>::new(705.0, 1.0), "sigma", 1.0);
     assert!(LogNormal::<f64>::new(0.0, 10.0).is_ok());
     // Logistic.
     assert!(matches!(
@@ -844,10 +854,7 @@ fn typed_errors() {
         Err(InversionError::InvalidParameter { name: "mean", .. })
     ));
     for scale in [0.0, -2.0, f64::INFINITY, 1e306, 1e-320] {
-        assert_eq!(
-            Logistic::<f64>::new(0.0, scale),
-            Err(invalid("scale", scale))
-        );
+        assert_invalid(Logistic::<f64>::new(0.0, scale), "scale", scale);
     }
     assert!(Logistic::<f64>::new(0.0, 1e300).is_ok());
     // Trimmed logistic.
@@ -866,19 +873,10 @@ fn typed_errors() {
         TrimmedLogistic::<f64>::new(1.0, f64::NAN, 1.0),
         Err(InversionError::InvalidDomain { .. })
     ));
-    assert_eq!(
-        TrimmedLogistic::<f64>::new(0.0, -1.0, 1.0),
-        Err(invalid("scale", 0.0))
-    );
+    assert_invalid(TrimmedLogistic::<f64>::new(0.0, -1.0, 1.0), "scale", 0.0);
     // So far out in the tail that the density at the ends underflows.
-    assert_eq!(
-        TrimmedLogistic::<f64>::new(1.0, 800.0, 801.0),
-        Err(invalid("scale", 1.0))
-    );
-    assert_eq!(
-        TrimmedLogistic::<f32>::new(1.0, 800.0, 801.0),
-        Err(invalid("scale", 1.0))
-    );
+    assert_invalid(TrimmedLogistic::<f64>::new(1.0, 800.0, 801.0), "scale", 1.0);
+    assert_invalid(TrimmedLogistic::<f32>::new(1.0, 800.0, 801.0), "scale", 1.0);
     // Its density is evaluated in f64, so an f32 interval at 120 s is fine.
     assert!(TrimmedLogistic::<f32>::new(1.0, 120.0, 121.0).is_ok());
     assert!(TrimmedLogistic::<f64>::new(1.0, 600.0, 601.0).is_ok());

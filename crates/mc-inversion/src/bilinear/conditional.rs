@@ -107,6 +107,7 @@ impl<F: Float, const P: usize> ConditionalBilinear2D<F, P> {
             return Err(InversionError::InvalidParameter {
                 name: "P",
                 value: P as f64,
+                requirement: "at most 3 conditional parameters",
             });
         }
         let mut slice_count = 1usize;
