@@ -7,7 +7,8 @@
 //! 1. cosine-weighted hemisphere sampling (what a Lambertian BSDF draws);
 //! 2. environment-map sampling ([`EnvironmentLight`]: a table over the pixels weighted by
 //!    radiance · sin θ, its density converted to solid angle by 1/(2π² sin θ));
-//! 3. MIS of the two (one direction from each per term, power and balance heuristics).
+//! 3. MIS of the two: one direction from each per term (power and balance heuristics), and
+//!    one-sample MIS choosing the map with probability 0.9 and the cosine lobe with 0.1.
 //!
 //! The exact value is the sum over the pixels: the map is piecewise constant, and a pixel
 //! [φ₀, φ₁] × [θ₀, θ₁] (clipped to θ ≤ π/2) contributes L·Δφ·(sin²θ₁ − sin²θ₀)/2. Each RMSE is
@@ -21,6 +22,7 @@ use glam::DVec3;
 use montecarlo::Pcg32;
 use montecarlo::estimate::{
     DirectLighting, EnvironmentLight, Estimator, Light, LightingStrategy, MisHeuristic,
+    OneSampleMis, SamplingStrategy,
 };
 use montecarlo::hemisphere::LatLong;
 
@@ -103,11 +105,20 @@ fn main() {
         "RMSE over {runs} runs (relative RMSE in brackets); MIS uses one direction of each kind per term"
     );
     println!(
-        "{:>10}  {:>22}  {:>22}  {:>22}  {:>22}",
-        "directions", "cosine", "environment map", "MIS (power)", "MIS (balance)"
+        "{:>10}  {:>22}  {:>22}  {:>22}  {:>22}  {:>22}",
+        "directions",
+        "cosine",
+        "environment map",
+        "MIS (power)",
+        "MIS (balance)",
+        "one-sample 0.9/0.1"
     );
+    let mixture = [
+        (SamplingStrategy::Light(&light), 0.9),
+        (SamplingStrategy::CosineHemisphere, 0.1),
+    ];
     for directions in [16u64, 64, 256, 1024] {
-        let mut squared = [0.0f64; 4];
+        let mut squared = [0.0f64; 5];
         for run in 0..runs {
             let estimates = [
                 DirectLighting::new(LightingStrategy::CosineHemisphere, radiance)
@@ -118,6 +129,9 @@ fn main() {
                     .estimate(&mut Pcg32::from_seed_and_index(3, run), directions / 2),
                 DirectLighting::light_and_cosine(&light, MisHeuristic::Balance, radiance)
                     .estimate(&mut Pcg32::from_seed_and_index(4, run), directions / 2),
+                OneSampleMis::new(&mixture, MisHeuristic::Balance, radiance)
+                    .expect("the probabilities sum to 1")
+                    .estimate(&mut Pcg32::from_seed_and_index(5, run), directions),
             ];
             for (s, estimate) in squared.iter_mut().zip(estimates) {
                 *s += (estimate.value - exact).powi(2);
@@ -131,8 +145,8 @@ fn main() {
             })
             .collect();
         println!(
-            "{directions:>10}  {:>22}  {:>22}  {:>22}  {:>22}",
-            cells[0], cells[1], cells[2], cells[3]
+            "{directions:>10}  {:>22}  {:>22}  {:>22}  {:>22}  {:>22}",
+            cells[0], cells[1], cells[2], cells[3], cells[4]
         );
     }
 }
