@@ -13,17 +13,21 @@
 //!   bound the crate states (ε = 2⁻²³);
 //! - the distance in ulps of `x` from an f64 reference computed independently of the crate
 //!   (different algebraic forms where the crate's would lose digits, a Newton polish where
-//!   the inverse is a root).
+//!   the inverse is a root). For the normal family and the logistics the reference is the
+//!   crate's own f64 sampler ([`own_f64_reference`]), whose accuracy `tests/normal_family.rs`
+//!   and the logistic tests measure against 60-digit values: the row then checks that the f32
+//!   sampler is the f64 one rounded, not the f64 one itself.
 //!
 //! (About 600 lines: the range walker, the sweep statistics and the f64 reference of each
 //! swept sampler.)
 
 use std::thread;
 
+use mc_core::Sampler;
 use mc_core::ulp::{ulp_distance, ulps_from_reference};
 use mc_inversion::{
-    ContinuousSampler, Exponential, Linear, PiecewiseConstant1D, PiecewiseLinear1D, Tent,
-    TruncatedExponential,
+    ContinuousSampler, Exponential, Linear, LogNormal, Logistic, Normal, PiecewiseConstant1D,
+    PiecewiseLinear1D, Tent, TrimmedLogistic, TruncatedExponential,
 };
 
 use super::report::{Report, Worst, f32_input};
@@ -559,6 +563,96 @@ pub fn run(plan: &Plan, threads: usize, report: &mut Report) {
         ulp_limit: 1,
     };
     sweep(&fuzzed, plan, threads, report);
+
+    normal_and_logistic(plan, threads, report);
+}
+
+/// The crate's own f64 sampler as the reference of its f32 counterpart, at the same `u`
+/// (every f32 is an f64), except that `u = 0` is given as 2⁻¹⁴⁹ when `zero_as_smallest_f32`:
+/// the samplers that read 0 as the smallest positive value of their own type (Normal,
+/// LogNormal, Logistic) read it as 2⁻¹⁴⁹ in f32 and 2⁻¹⁰⁷⁴ in f64.
+fn own_f64_reference<S>(sampler: S, zero_as_smallest_f32: bool) -> Box<dyn Fn(f64) -> f64 + Sync>
+where
+    S: Sampler<f64, Uniform = f64, Point = f64> + Sync + 'static,
+{
+    let smallest = f64::from(f32::from_bits(1));
+    Box::new(move |u| {
+        let u = if zero_as_smallest_f32 && u == 0.0 {
+            smallest
+        } else {
+            u
+        };
+        sampler.sample(u)
+    })
+}
+
+/// The normal family and the logistics, each against its own f64 sampler. The full plan
+/// sweeps Normal, Logistic and TrimmedLogistic at pbrt's hair parameters over every f32; the
+/// log-normal and the wide trimmed lobe always get the quick plan.
+fn normal_and_logistic(plan: &Plan, threads: usize, report: &mut Report) {
+    let secondary = Plan::quick();
+    let (mean, sigma) = (1.0f32, 2.0f32);
+    let normal = Subject {
+        name: format!("Normal({mean}, {sigma}) vs its f64 sampler"),
+        sampler: Normal::<f32>::new(mean, sigma).expect("representative"),
+        reference: own_f64_reference(
+            Normal::<f64>::new(f64::from(mean), f64::from(sigma)).expect("representative"),
+            true,
+        ),
+        round_trip_bound: 2.0,
+        ulp_limit: 1,
+    };
+    sweep(&normal, plan, threads, report);
+
+    let (mu, sigma) = (0.0f32, 0.5f32);
+    let log_normal = Subject {
+        name: format!("LogNormal({mu}, {sigma}) vs its f64 sampler (sampled)"),
+        sampler: LogNormal::<f32>::new(mu, sigma).expect("representative"),
+        reference: own_f64_reference(
+            LogNormal::<f64>::new(f64::from(mu), f64::from(sigma)).expect("representative"),
+            true,
+        ),
+        round_trip_bound: 2.0,
+        ulp_limit: 1,
+    };
+    sweep(&log_normal, &secondary, threads, report);
+
+    let (mean, scale) = (0.5f32, 0.3f32);
+    let logistic = Subject {
+        name: format!("Logistic({mean}, {scale}) vs its f64 sampler"),
+        sampler: Logistic::<f32>::new(mean, scale).expect("representative"),
+        reference: own_f64_reference(
+            Logistic::<f64>::new(f64::from(mean), f64::from(scale)).expect("representative"),
+            true,
+        ),
+        round_trip_bound: 2.0,
+        ulp_limit: 1,
+    };
+    sweep(&logistic, plan, threads, report);
+
+    let pi = std::f32::consts::PI;
+    for (scale, sampled) in [(0.3f32, false), (4.28f32, true)] {
+        let trimmed = Subject {
+            name: format!(
+                "TrimmedLogistic({scale}, [−π, π]) vs its f64 sampler{}",
+                if sampled { " (sampled)" } else { "" }
+            ),
+            sampler: TrimmedLogistic::<f32>::new(scale, -pi, pi).expect("representative"),
+            reference: own_f64_reference(
+                TrimmedLogistic::<f64>::new(f64::from(scale), f64::from(-pi), f64::from(pi))
+                    .expect("representative"),
+                false,
+            ),
+            round_trip_bound: 2.0,
+            ulp_limit: 1,
+        };
+        sweep(
+            &trimmed,
+            if sampled { &secondary } else { plan },
+            threads,
+            report,
+        );
+    }
 }
 
 #[cfg(test)]

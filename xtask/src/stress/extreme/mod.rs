@@ -18,10 +18,16 @@ use super::report::Report;
 
 mod analytic;
 mod directions;
+mod distributions;
+mod lights;
+mod lobes;
 mod tables;
 
 use analytic::analytic;
 use directions::directions;
+use distributions::distributions;
+use lights::lights;
+use lobes::lobes;
 use tables::tables;
 
 /// The first and last 4096 values of `[0, 1)` and the grid `k/4096`, sorted.
@@ -253,4 +259,10 @@ pub fn run(quick: bool, report: &mut Report) {
     tables::<f64>(quick, report);
     directions::<f32>(report);
     directions::<f64>(report);
+    lights::<f32>(report);
+    lights::<f64>(report);
+    lobes::<f32>(report);
+    lobes::<f64>(report);
+    distributions::<f32>(report);
+    distributions::<f64>(report);
 }
