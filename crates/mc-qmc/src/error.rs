@@ -4,6 +4,7 @@ use core::fmt;
 
 /// Everything a caller can get wrong when building or querying a point set.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum QmcError {
     /// The dimension is beyond what the point set has (for example beyond the 1024 dimensions
     /// of the Joe–Kuo table).
