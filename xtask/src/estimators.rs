@@ -13,10 +13,11 @@
 
 use mc_core::{Float, Vector3};
 use mc_estimate::{
-    Antithetic, ControlVariate, DirectLighting, Estimate, Estimator, ImportanceSampled,
-    LightingStrategy, MisHeuristic, SphereLight, StratifiedInterval, UniformBox, UniformInterval,
-    replicated,
+    Antithetic, ControlVariate, DirectLighting, EnvironmentLight, Estimate, Estimator,
+    ImportanceSampled, Light, LightingStrategy, MisHeuristic, PolygonSampling, RectangleLight,
+    SphereLight, StratifiedInterval, TriangleLight, UniformBox, UniformInterval, replicated,
 };
+use mc_hemisphere::LatLong;
 use mc_inversion::Exponential;
 use mc_qmc::{Sequence, Sobol, SobolScramble};
 use mc_rng::Pcg32;
@@ -237,6 +238,82 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
                 },
             ));
         }
+    }
+    // Polygon and environment lights against closed forms (Lambert's formula, shared/REFERENCE.md):
+    // the unit square centred 1 above the point gives E = 0.75227468845410748, the triangle
+    // (0,0,1), (1,0,1), (0,1,1) gives 0.30229989403903631, a uniform sky of radiance 1 gives π.
+    let vector = |x: f64, y: f64, z: f64| {
+        <F::Vec3 as Vector3<F>>::new(F::from_f64(x), F::from_f64(y), F::from_f64(z))
+    };
+    for (name, sampling) in [
+        ("rectangle-light-solid-angle", PolygonSampling::SolidAngle),
+        ("rectangle-light-area", PolygonSampling::Area),
+    ] {
+        if keep(name) {
+            let base = stream(name);
+            let light = RectangleLight::new(
+                vector(-0.5, -0.5, 1.0),
+                vector(1.0, 0.0, 0.0),
+                vector(0.0, 1.0, 0.0),
+                F::ONE,
+                sampling,
+            )
+            .expect("valid");
+            rows.extend(calibrate::<F>(
+                name,
+                "unit square at height 1, E=0.7522747, N=256",
+                0.752_274_688_454_107_5,
+                seeds,
+                base,
+                true,
+                |s| {
+                    DirectLighting::light_sampling(&light, |w| light.radiance(w))
+                        .estimate(&mut Pcg32::from_seed_and_index(base, s), 256)
+                },
+            ));
+        }
+    }
+    if keep("triangle-light-mis") {
+        let base = stream("triangle-light-mis");
+        let light = TriangleLight::new(
+            vector(0.0, 0.0, 1.0),
+            vector(1.0, 0.0, 1.0),
+            vector(0.0, 1.0, 1.0),
+            F::ONE,
+            PolygonSampling::SolidAngle,
+        )
+        .expect("valid");
+        rows.extend(calibrate::<F>(
+            "triangle-light-mis",
+            "(0,0,1) (1,0,1) (0,1,1), power heuristic, E=0.3022999, N=256",
+            0.302_299_894_039_036_3,
+            seeds,
+            base,
+            true,
+            |s| {
+                DirectLighting::light_and_cosine(&light, MisHeuristic::Power, |w| light.radiance(w))
+                    .estimate(&mut Pcg32::from_seed_and_index(base, s), 256)
+            },
+        ));
+    }
+    if keep("environment-light") {
+        let base = stream("environment-light");
+        // A uniform sky in a 16 × 8 lat-long table, sampled by the table: E = π exactly, and
+        // every term is L cos θ / p, so the row checks the pdf's solid-angle conversion.
+        let sky = vec![F::ONE; 16 * 8];
+        let light = EnvironmentLight::new(&sky, 16, 8, LatLong::z_up()).expect("valid");
+        rows.extend(calibrate::<F>(
+            "environment-light",
+            "uniform sky 16×8, table sampling, E=π, N=256",
+            std::f64::consts::PI,
+            seeds,
+            base,
+            true,
+            |s| {
+                DirectLighting::light_sampling(&light, |w| light.radiance(w))
+                    .estimate(&mut Pcg32::from_seed_and_index(base, s), 256)
+            },
+        ));
     }
     if keep("rqmc-owen-sobol") {
         let base = stream("rqmc-owen-sobol");
