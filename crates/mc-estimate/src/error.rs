@@ -27,8 +27,8 @@ pub enum EstimateError {
     InvalidTolerance,
     /// A control variate's known mean is not finite.
     NonFiniteControlMean,
-    /// A light or direction parameter is invalid (not unit length, angular radius outside
-    /// (0, π/2], or NaN).
+    /// A sphere light's direction or size is invalid: the direction not unit length, or
+    /// `sin_squared_angular_radius` (sin² of the angular radius) outside (0, 1], or NaN.
     InvalidLight,
     /// A light's radiance is negative, NaN or infinite. Valid: finite and ≥ 0.
     InvalidRadiance {
@@ -115,7 +115,7 @@ impl fmt::Display for EstimateError {
             Self::NonFiniteControlMean => write!(f, "the control variate's mean must be finite"),
             Self::InvalidLight => write!(
                 f,
-                "light direction must be unit length and its angular radius in (0, π/2]"
+                "a sphere light's direction must be unit length (to 1e-3) and `sin_squared_angular_radius` in (0, 1] (sin² of an angular radius in (0°, 90°])"
             ),
             Self::InvalidRadiance { radiance } => {
                 write!(f, "radiance {radiance} must be finite and >= 0")
