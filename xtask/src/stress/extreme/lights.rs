@@ -419,13 +419,22 @@ pub(super) fn lights<F: Float>(report: &mut Report) {
     }
     poles.sort_by(|a, b| a.partial_cmp(b).expect("numbers"));
     poles.dedup();
-    let ups: [(&str, [f64; 3]); 4] = [
-        ("z up", [0.0, 0.0, 1.0]),
-        ("y up", [0.0, 1.0, 0.0]),
-        ("−z up", [0.0, 0.0, -1.0]),
-        ("tilted up", [0.48, -0.6, 0.64]),
+    // Off the axes, the frame's rotation rounds a direction by about ε absolutely, which near
+    // the pole (sin θ ≲ 1e-3) moves the density 1/(2π² sin θ) recomputed from it by ε/sin θ
+    // relative: there the agreement is measured, not held.
+    let ups: [(&str, [f64; 3], PdfAgreement); 4] = [
+        ("z up", [0.0, 0.0, 1.0], PdfAgreement::Within(64.0)),
+        ("y up", [0.0, 1.0, 0.0], PdfAgreement::Within(64.0)),
+        ("−z up", [0.0, 0.0, -1.0], PdfAgreement::Within(64.0)),
+        ("tilted up", [0.48, -0.6, 0.64], PdfAgreement::Measured),
     ];
-    for (label, up) in ups {
+    let mut tilted_worst = 0.0f64;
+    for (label, up, agreement) in ups {
+        let worst = if matches!(agreement, PdfAgreement::Measured) {
+            &mut tilted_worst
+        } else {
+            &mut 0.0
+        };
         family.try_one(
             label,
             || {
@@ -447,15 +456,7 @@ pub(super) fn lights<F: Float>(report: &mut Report) {
                         || 1.0 / (2.0 * std::f64::consts::PI.powi(2) * sin_theta) > 0.5 * max
                         || map.direction_sin_theta(map.sample(u)) == F::ZERO
                 };
-                direction_fault(
-                    map,
-                    &poles,
-                    |_| true,
-                    overflows,
-                    PdfAgreement::Within(64.0),
-                    &mut 0.0,
-                )
-                .or_else(|| {
+                direction_fault(map, &poles, |_| true, overflows, agreement, worst).or_else(|| {
                     let p = map.pdf(map.sample([F::HALF, F::ZERO]));
                     (p != F::infinity() && !(p.is_finite() && p > F::ZERO))
                         .then(|| format!("pdf at the pole {p:e}"))
@@ -464,4 +465,14 @@ pub(super) fn lights<F: Float>(report: &mut Report) {
         );
     }
     family.finish(report);
+    report.add(
+        "extreme",
+        format!("LatLong near the poles, any up axis [{}]", F::NAME),
+        "tilted frame: pdf(sample) vs sample_with_pdf near the pole, relative (measured)",
+        format!("{tilted_worst:.3e}"),
+        "",
+        "—",
+        1,
+        0,
+    );
 }
