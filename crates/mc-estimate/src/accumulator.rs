@@ -5,6 +5,27 @@
 /// while making the per-sample cost one subtraction, two additions and one multiplication.
 const BLOCK: u32 = 64;
 
+/// What an estimate does with terms that are NaN or ±∞ (an integrand that overflows, a 0/0,
+/// a singularity hit exactly). The count of such terms is always reported in
+/// [`crate::Estimate::non_finite`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+pub enum NonFinitePolicy {
+    /// The default: any non-finite term makes the estimate untrustworthy
+    /// ([`crate::Estimate::is_trustworthy`] is false), and adaptive runs stop with
+    /// [`crate::EstimateError::NonFiniteTerms`] instead of reporting convergence.
+    #[default]
+    Reject,
+    /// Count a non-finite term as a term of value 0 (it enters the mean, the variance and the
+    /// sample count): right for integrands that are 0 where they fail to evaluate.
+    CountAsZero,
+    /// Leave non-finite terms out of the mean and the count: the mean of the finite terms
+    /// (the estimate of a conditional expectation, biased for the integral unless the
+    /// non-finite region has measure zero).
+    Skip,
+}
+
 /// A streaming mean and variance of f64 samples (f32 samples are widened exactly).
 ///
 /// - Updates are Welford-stable: samples are summed in blocks of 64 as deviations from the
@@ -296,14 +317,39 @@ impl Accumulator {
         }
     }
 
-    /// The mean as an [`crate::Estimate`] with n − 1 degrees of freedom.
+    /// The mean as an [`crate::Estimate`] with n − 1 degrees of freedom, under the default
+    /// [`NonFinitePolicy::Reject`]: if any term was NaN or ±∞ the estimate is marked not
+    /// trustworthy ([`crate::Estimate::is_trustworthy`]).
     pub fn estimate(&self) -> crate::Estimate {
+        self.estimate_with(NonFinitePolicy::Reject)
+    }
+
+    /// The mean as an [`crate::Estimate`] under a chosen [`NonFinitePolicy`]; the count of
+    /// non-finite terms is reported whatever the policy. With [`NonFinitePolicy::CountAsZero`]
+    /// the non-finite terms enter the mean and variance as zeros (Chan's formula with k zeros,
+    /// computed on the fly: the accumulator itself is unchanged).
+    pub fn estimate_with(&self, policy: NonFinitePolicy) -> crate::Estimate {
+        let non_finite = self.non_finite_count();
+        let moments = match policy {
+            NonFinitePolicy::CountAsZero => self.moments().combine(Moments {
+                count: non_finite,
+                mean: 0.0,
+                m2: 0.0,
+            }),
+            NonFinitePolicy::Reject | NonFinitePolicy::Skip => self.moments(),
+        };
+        let variance_of_mean = if moments.count < 2 {
+            f64::INFINITY
+        } else {
+            moments.m2 / (moments.count - 1) as f64 / moments.count as f64
+        };
         crate::Estimate {
-            value: self.mean(),
-            variance_of_mean: self.variance_of_mean(),
-            samples: self.count(),
-            degrees_of_freedom: self.count().saturating_sub(1),
-            non_finite: self.non_finite_count(),
+            value: moments.mean,
+            variance_of_mean,
+            samples: moments.count,
+            degrees_of_freedom: moments.count.saturating_sub(1),
+            non_finite,
+            non_finite_policy: policy,
         }
     }
 }

@@ -2,7 +2,7 @@
 
 use mc_core::{Float, UniformSource};
 
-use crate::{Accumulator, Estimate, EstimateError, Estimator};
+use crate::{Accumulator, Estimate, EstimateError, Estimator, NonFinitePolicy};
 
 /// When to stop: the half-width of the `confidence_level` interval is at most
 /// max(`absolute_tolerance`, `relative_tolerance`·|mean|), checked after every batch, or
@@ -20,6 +20,10 @@ pub struct StoppingRule {
     /// Terms per batch between checks (for replicated runs: the first batch per replicate,
     /// then doubled each round, so QMC points stay in powers of 2). Default 1024.
     pub batch_size: u64,
+    /// What to do with NaN and ±∞ terms. Default [`NonFinitePolicy::Reject`]: the run stops
+    /// with [`EstimateError::NonFiniteTerms`] at the first look that sees one, and never
+    /// reports convergence.
+    pub non_finite: NonFinitePolicy,
 }
 
 impl StoppingRule {
@@ -32,6 +36,7 @@ impl StoppingRule {
             confidence_level: 0.95,
             max_samples: 100_000_000,
             batch_size: 1024,
+            non_finite: NonFinitePolicy::Reject,
         };
         rule.validate()?;
         Ok(rule)
@@ -56,6 +61,15 @@ impl StoppingRule {
             return Err(EstimateError::ZeroCount {
                 what: "samples in the budget",
             });
+        }
+        Ok(())
+    }
+
+    /// Under [`NonFinitePolicy::Reject`], the error for `count` non-finite terms out of
+    /// `evaluated`.
+    fn check_non_finite(&self, count: u64, evaluated: u64) -> Result<(), EstimateError> {
+        if count > 0 && self.non_finite == NonFinitePolicy::Reject {
+            return Err(EstimateError::NonFiniteTerms { count, evaluated });
         }
         Ok(())
     }
@@ -94,8 +108,11 @@ impl StoppingRule {
         } else {
             critical_value * standard_error
         };
-        // Written so that a NaN half-width or mean never counts as converged.
-        let met = estimate.samples >= 2 && half_width <= self.target(estimate.value);
+        // Written so that a NaN half-width or mean never counts as converged, nor an estimate
+        // that is not trustworthy.
+        let met = estimate.samples >= 2
+            && estimate.is_trustworthy()
+            && half_width <= self.target(estimate.value);
         Ok((half_width, met))
     }
 }
@@ -140,7 +157,8 @@ where
         let batch = rule.batch_size.min(rule.max_samples - spent);
         estimator.accumulate(source, spent, batch, &mut accumulator);
         spent += batch;
-        let estimate = accumulator.estimate();
+        rule.check_non_finite(accumulator.non_finite_count(), spent)?;
+        let estimate = accumulator.estimate_with(rule.non_finite);
         let (half_width, met) = rule.is_met(&estimate, &mut critical)?;
         if met || spent >= rule.max_samples {
             return Ok(AdaptiveEstimate {
@@ -188,10 +206,11 @@ where
         let mut means = Accumulator::new();
         let mut non_finite = 0;
         for accumulator in &accumulators {
-            means.push(accumulator.mean());
+            means.push(accumulator.estimate_with(rule.non_finite).value);
             non_finite += accumulator.non_finite_count();
         }
-        let mut estimate = means.estimate();
+        rule.check_non_finite(non_finite, per_replicate.saturating_mul(replicates))?;
+        let mut estimate = means.estimate_with(rule.non_finite);
         estimate.non_finite = non_finite;
         let (half_width, met) = rule.is_met(&estimate, &mut critical)?;
         let spent = per_replicate.saturating_mul(replicates);

@@ -78,6 +78,16 @@ pub enum EstimateError {
         /// The value given.
         probability: f64,
     },
+    /// Terms of an adaptive run were NaN or ±∞ under the default
+    /// [`crate::NonFinitePolicy::Reject`]: the run stops at the first look that sees one
+    /// rather than report convergence. Choose [`crate::NonFinitePolicy::CountAsZero`] or
+    /// [`crate::NonFinitePolicy::Skip`] in [`crate::StoppingRule::non_finite`] to accept them.
+    NonFiniteTerms {
+        /// How many terms were non-finite when the run stopped.
+        count: u64,
+        /// How many terms had been evaluated by then.
+        evaluated: u64,
+    },
     /// One-sample MIS selection probabilities that do not sum to 1. Valid: within 10⁻⁵ of 1.
     SelectionProbabilitiesSum {
         /// Their sum.
@@ -138,6 +148,10 @@ impl fmt::Display for EstimateError {
             Self::InvalidSelectionProbability { index, probability } => write!(
                 f,
                 "selection probability {index} = {probability} must be finite and >= 0"
+            ),
+            Self::NonFiniteTerms { count, evaluated } => write!(
+                f,
+                "{count} of {evaluated} terms were NaN or infinite; choose a non-finite policy (count as zero, or skip) to accept them"
             ),
             Self::SelectionProbabilitiesSum { sum } => write!(
                 f,

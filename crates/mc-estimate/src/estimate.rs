@@ -1,5 +1,5 @@
-use crate::EstimateError;
 use crate::special::{normal_quantile, student_t_quantile};
+use crate::{EstimateError, NonFinitePolicy};
 
 /// Degrees of freedom above which the normal quantile replaces Student's t (the two differ by
 /// less than 0.03% at 95% there).
@@ -10,8 +10,9 @@ const NORMAL_ABOVE_DEGREES_OF_FREEDOM: u64 = 10_000;
 ///
 /// ```
 /// use mc_estimate::Estimate;
-/// let estimate = Estimate { value: 2.0, variance_of_mean: 0.01, samples: 1000, degrees_of_freedom: 999, non_finite: 0 };
+/// let estimate = Estimate { value: 2.0, variance_of_mean: 0.01, samples: 1000, degrees_of_freedom: 999, non_finite: 0, non_finite_policy: Default::default() };
 /// assert_eq!(estimate.standard_error(), 0.1);
+/// assert!(estimate.is_trustworthy());
 /// let interval = estimate.confidence_interval(0.95).unwrap();
 /// assert!(interval.lower < 2.0 && 2.0 < interval.upper);
 /// ```
@@ -29,8 +30,12 @@ pub struct Estimate {
     /// Degrees of freedom of the variance estimate: n − 1 for i.i.d. terms, R − 1 for R
     /// replicates.
     pub degrees_of_freedom: u64,
-    /// Terms that were NaN or ±∞ and were left out; non-zero means the value is suspect.
+    /// Terms that were NaN or ±∞, whatever the policy did with them.
     pub non_finite: u64,
+    /// What was done with the non-finite terms: under the default
+    /// [`NonFinitePolicy::Reject`], one such term makes [`Estimate::is_trustworthy`] false.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub non_finite_policy: NonFinitePolicy,
 }
 
 /// A two-sided confidence interval.
@@ -57,12 +62,13 @@ impl ConfidenceInterval {
 }
 
 /// `value ± half-width (95%)`, with as many digits as the half-width's leading two need (the
-/// precision given, `{:.3}`, overrides it), and the count of non-finite terms if there were any:
+/// precision given, `{:.3}`, overrides it), and the count of non-finite terms if there were any
+/// (with "not trustworthy" under [`NonFinitePolicy::Reject`]):
 /// "2.0003 ± 0.0041 (95%)", "1.5 ± inf (95%)" for n < 2.
 ///
 /// ```
 /// use mc_estimate::Estimate;
-/// let estimate = Estimate { value: 2.00031, variance_of_mean: 4.4e-6, samples: 10_000, degrees_of_freedom: 9_999, non_finite: 0 };
+/// let estimate = Estimate { value: 2.00031, variance_of_mean: 4.4e-6, samples: 10_000, degrees_of_freedom: 9_999, non_finite: 0, non_finite_policy: Default::default() };
 /// assert_eq!(estimate.to_string(), "2.0003 ± 0.0041 (95%)");
 /// assert_eq!(format!("{estimate:.2}"), "2.00 ± 0.00 (95%)");
 /// ```
@@ -84,13 +90,46 @@ impl core::fmt::Display for Estimate {
             digits, self.value, digits, half_width
         )?;
         if self.non_finite > 0 {
-            write!(f, ", {} non-finite terms left out", self.non_finite)?;
+            match self.non_finite_policy {
+                NonFinitePolicy::Reject => {
+                    write!(f, ", {} non-finite terms: not trustworthy", self.non_finite)?
+                }
+                NonFinitePolicy::CountAsZero => {
+                    write!(f, ", {} non-finite terms counted as 0", self.non_finite)?
+                }
+                NonFinitePolicy::Skip => {
+                    write!(f, ", {} non-finite terms left out", self.non_finite)?
+                }
+            }
         }
         Ok(())
     }
 }
 
 impl Estimate {
+    /// Whether the value and its error bar can be relied on as far as the terms go: false when
+    /// the value is not finite, the variance is NaN, or any term was non-finite under the
+    /// default [`NonFinitePolicy::Reject`]. (A caller who chose [`NonFinitePolicy::CountAsZero`]
+    /// or [`NonFinitePolicy::Skip`] has accepted such terms; their count stays in
+    /// [`Estimate::non_finite`].)
+    ///
+    /// ```
+    /// use mc_estimate::{Accumulator, NonFinitePolicy};
+    /// let mut terms = Accumulator::new();
+    /// for x in [1.0, 2.0, f64::NAN, 3.0] {
+    ///     terms.push(x);
+    /// }
+    /// assert!(!terms.estimate().is_trustworthy());
+    /// let as_zero = terms.estimate_with(NonFinitePolicy::CountAsZero);
+    /// assert!(as_zero.is_trustworthy());
+    /// assert_eq!((as_zero.value, as_zero.samples, as_zero.non_finite), (1.5, 4, 1));
+    /// ```
+    pub fn is_trustworthy(&self) -> bool {
+        let terms_accepted =
+            self.non_finite == 0 || self.non_finite_policy != NonFinitePolicy::Reject;
+        terms_accepted && self.value.is_finite() && !self.variance_of_mean.is_nan()
+    }
+
     /// √(variance of the mean).
     pub fn standard_error(&self) -> f64 {
         libm::sqrt(self.variance_of_mean)

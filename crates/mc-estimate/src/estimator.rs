@@ -3,7 +3,7 @@
 use mc_core::{Float, Sampler, UniformSource};
 
 use crate::uniform::CanonicalUniform;
-use crate::{Accumulator, Estimate, EstimateError};
+use crate::{Accumulator, Estimate, EstimateError, NonFinitePolicy};
 
 /// A Monte Carlo estimator: something that turns canonical uniforms into i.i.d. terms whose
 /// mean estimates an integral. Each term is one call of [`UniformSource::start_sample`] with a
@@ -18,11 +18,22 @@ pub trait Estimator<F: Float> {
         into: &mut Accumulator,
     );
 
-    /// The estimate from `samples` terms, with samples numbered from 0.
+    /// The estimate from `samples` terms, with samples numbered from 0, under the default
+    /// [`NonFinitePolicy::Reject`] (a NaN or ±∞ term makes it untrustworthy).
     fn estimate<S: UniformSource<F> + ?Sized>(&mut self, source: &mut S, samples: u64) -> Estimate {
+        self.estimate_with(source, samples, NonFinitePolicy::Reject)
+    }
+
+    /// The estimate from `samples` terms under the given [`NonFinitePolicy`].
+    fn estimate_with<S: UniformSource<F> + ?Sized>(
+        &mut self,
+        source: &mut S,
+        samples: u64,
+        policy: NonFinitePolicy,
+    ) -> Estimate {
         let mut accumulator = Accumulator::new();
         self.accumulate(source, 0, samples, &mut accumulator);
-        accumulator.estimate()
+        accumulator.estimate_with(policy)
     }
 }
 

@@ -66,7 +66,7 @@ mod special;
 mod uniform;
 mod variance_reduction;
 
-pub use accumulator::{Accumulator, CovarianceAccumulator};
+pub use accumulator::{Accumulator, CovarianceAccumulator, NonFinitePolicy};
 #[cfg(feature = "alloc")]
 pub use adaptive::run_replicated_until;
 pub use adaptive::{AdaptiveEstimate, StoppingRule, run_until};
@@ -82,7 +82,7 @@ pub use lights::EnvironmentLight;
 pub use lights::{
     DiskLight, Light, LightSample, PolygonSampling, RectangleLight, SphereLight, TriangleLight,
 };
-pub use replicated::replicated;
+pub use replicated::{replicated, replicated_with};
 pub use special::{normal_quantile, student_t_quantile};
 pub use uniform::CanonicalUniform;
 pub use variance_reduction::{Antithetic, ControlVariate, StratifiedInterval, jitter};

@@ -2,7 +2,7 @@
 
 use mc_core::{Float, UniformSource};
 
-use crate::{Accumulator, Estimate, EstimateError, Estimator};
+use crate::{Accumulator, Estimate, EstimateError, Estimator, NonFinitePolicy};
 
 /// Runs `estimator` on `replicates` independent randomizations of a point set
 /// (`make_source(r)` gives replicate r's source, e.g. an Owen scramble with seed r) with
@@ -21,9 +21,34 @@ use crate::{Accumulator, Estimate, EstimateError, Estimator};
 /// ```
 pub fn replicated<F, E, S, M>(
     estimator: &mut E,
+    make_source: M,
+    replicates: u64,
+    samples_per_replicate: u64,
+) -> Result<Estimate, EstimateError>
+where
+    F: Float,
+    E: Estimator<F>,
+    S: UniformSource<F>,
+    M: FnMut(u64) -> S,
+{
+    replicated_with(
+        estimator,
+        make_source,
+        replicates,
+        samples_per_replicate,
+        NonFinitePolicy::Reject,
+    )
+}
+
+/// [`replicated`] under a chosen [`NonFinitePolicy`]: each replicate's mean is taken under the
+/// policy, and the estimate reports the total count of non-finite terms over all replicates
+/// (under [`NonFinitePolicy::Reject`], one makes the estimate untrustworthy).
+pub fn replicated_with<F, E, S, M>(
+    estimator: &mut E,
     mut make_source: M,
     replicates: u64,
     samples_per_replicate: u64,
+    policy: NonFinitePolicy,
 ) -> Result<Estimate, EstimateError>
 where
     F: Float,
@@ -46,9 +71,9 @@ where
         let mut inside = Accumulator::new();
         estimator.accumulate(&mut source, 0, samples_per_replicate, &mut inside);
         non_finite += inside.non_finite_count();
-        replicate_means.push(inside.mean());
+        replicate_means.push(inside.estimate_with(policy).value);
     }
-    let mut estimate = replicate_means.estimate();
+    let mut estimate = replicate_means.estimate_with(policy);
     estimate.non_finite += non_finite;
     Ok(estimate)
 }

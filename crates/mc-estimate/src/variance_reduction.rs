@@ -85,6 +85,7 @@ impl<F: Float, I: FnMut(F) -> F> StratifiedInterval<F, I> {
             samples: self.strata * self.samples_per_stratum,
             degrees_of_freedom: self.strata * (self.samples_per_stratum - 1),
             non_finite,
+            non_finite_policy: crate::NonFinitePolicy::Reject,
         }
     }
 }
@@ -228,6 +229,7 @@ impl<F: Float, I: FnMut(F) -> F, C: FnMut(F) -> F> ControlVariate<F, I, C> {
             samples: n,
             degrees_of_freedom: n.saturating_sub(2),
             non_finite: pairs.non_finite_count(),
+            non_finite_policy: crate::NonFinitePolicy::Reject,
         }
     }
 }

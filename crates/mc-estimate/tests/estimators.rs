@@ -469,9 +469,18 @@ fn adaptive_stops_when_met_and_never_claims_convergence_on_budget() {
     let result = run_until(&mut estimator, &mut Pcg32::new(1, 1), &tight).unwrap();
     assert!(!result.converged);
     assert_eq!(result.estimate.samples, 10_000);
-    // NaN integrands never converge.
+    // NaN integrands never converge: by default the run stops with a typed error, and a
+    // caller who skips such terms gets no estimate to converge on.
     let mut broken = UniformInterval::new(0.0f64, 1.0, |_x: f64| f64::NAN).unwrap();
-    let result = run_until(&mut broken, &mut Pcg32::new(1, 1), &tight).unwrap();
+    assert!(matches!(
+        run_until(&mut broken, &mut Pcg32::new(1, 1), &tight),
+        Err(EstimateError::NonFiniteTerms { count, .. }) if count > 0
+    ));
+    let skipping = StoppingRule {
+        non_finite: NonFinitePolicy::Skip,
+        ..tight
+    };
+    let result = run_until(&mut broken, &mut Pcg32::new(1, 1), &skipping).unwrap();
     assert!(!result.converged);
     assert_eq!(result.estimate.non_finite, 10_000);
 }
