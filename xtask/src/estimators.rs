@@ -15,7 +15,8 @@ use mc_core::{Float, Vector3};
 use mc_estimate::{
     Antithetic, ControlVariate, DirectLighting, EnvironmentLight, Estimate, Estimator,
     ImportanceSampled, Light, LightingStrategy, MisHeuristic, PolygonSampling, RectangleLight,
-    SphereLight, StratifiedInterval, TriangleLight, UniformBox, UniformInterval, replicated,
+    SphereLight, StoppingRule, StratifiedInterval, TriangleLight, UniformBox, UniformInterval,
+    replicated, run_until,
 };
 use mc_hemisphere::LatLong;
 use mc_inversion::Exponential;
@@ -140,6 +141,56 @@ fn calibrate<F: Float>(
         ));
     }
     rows
+}
+
+/// The two rows of an adaptive-stopping configuration, from `seeds` runs of `run(seed)`, each
+/// giving (actual error within the tolerance, integrand calls):
+/// - **within tolerance**: the fraction of runs whose actual error is within the tolerance.
+///   H₀: that probability is ≥ 0.95; the one-sided binomial (normal) lower tail below 0.95.
+/// - **calls / oracle**: mean calls over `oracle`, the smallest fixed sample size that meets
+///   the tolerance in 95% of runs. H₀: ratio ≤ 1.5; one-sided normal from the calls' spread.
+fn calibrate_adaptive<F: Float>(
+    name: &str,
+    params: &str,
+    seeds: u64,
+    base_seed: u64,
+    oracle: f64,
+    mut run: impl FnMut(u64) -> (bool, u64),
+) -> Vec<Row> {
+    let mut within = 0u64;
+    let (mut sum, mut sum_squares) = (0.0, 0.0);
+    for seed in 0..seeds {
+        let (hit, calls) = run(base_seed.wrapping_mul(1_000_003).wrapping_add(seed));
+        within += u64::from(hit);
+        let ratio = calls as f64 / oracle;
+        sum += ratio;
+        sum_squares += ratio * ratio;
+    }
+    let s = seeds as f64;
+    let fraction = within as f64 / s;
+    let fraction_sigma = (0.95 * 0.05 / s).sqrt();
+    let mean = sum / s;
+    let spread = ((sum_squares - s * mean * mean).max(0.0) / (s - 1.0)).sqrt();
+    vec![
+        row(
+            name,
+            params,
+            F::NAME,
+            "P(|error| ≤ tolerance) ≥ 0.95 (one-sided binomial)".into(),
+            seeds as usize,
+            fraction,
+            band_p_value(fraction, 0.95, 1.0, fraction_sigma),
+        ),
+        row(
+            name,
+            params,
+            F::NAME,
+            "calls / oracle fixed size ≤ 1.5".into(),
+            seeds as usize,
+            mean,
+            band_p_value(mean, 0.0, 1.5, spread / s.sqrt()),
+        ),
+    ]
 }
 
 /// Every estimator configuration's rows in precision `F`.
@@ -340,6 +391,35 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
             },
         ));
     }
+    if keep("adaptive-relative") {
+        // ∫₀¹ x² = 1/3 at relative tolerance 10⁻²: σ² = 4/45, so the smallest fixed size that
+        // meets the tolerance in 95% of runs is (1.96·σ/(10⁻²/3))² ≈ 30 732.
+        let base = stream("adaptive-relative");
+        let rule = StoppingRule::new(0.0, 1e-2).expect("valid");
+        let truth = 1.0 / 3.0;
+        let oracle = (1.959_963_984_540_054 * (4.0f64 / 45.0).sqrt() / (1e-2 * truth)).powi(2);
+        rows.extend(calibrate_adaptive::<F>(
+            "adaptive-relative",
+            "∫₀¹ x², run_until at relative 1e-2",
+            seeds,
+            base,
+            oracle,
+            |s| {
+                let mut estimator =
+                    UniformInterval::new(F::ZERO, F::ONE, |x: F| x * x).expect("valid");
+                let result = run_until(
+                    &mut estimator,
+                    &mut Pcg32::from_seed_and_index(base, s),
+                    &rule,
+                )
+                .expect("finite terms");
+                (
+                    (result.estimate.value - truth).abs() <= 1e-2 * truth,
+                    result.calls,
+                )
+            },
+        ));
+    }
     if keep("stratified-interval") {
         let base = stream("stratified-interval");
         rows.extend(calibrate::<F>(
@@ -417,6 +497,38 @@ mod tests {
         assert!(rows[0].p_value < 1e-10, "{:?}", rows[0]);
         assert!(rows[1].p_value < 1e-10, "{:?}", rows[1]);
         assert!(rows[2].p_value > 1e-6, "{:?}", rows[2]);
+    }
+
+    /// Prints the rows named in `MC_ROWS` (comma-separated) in quick mode, both precisions:
+    /// `MC_ROWS=adaptive-relative cargo test -p xtask --release -- --ignored --nocapture show_rows`.
+    #[test]
+    #[ignore = "a study: run by hand in release mode"]
+    fn show_rows() {
+        let names = std::env::var("MC_ROWS").unwrap_or_default();
+        let keep = |name: &str| names.split(',').any(|n| n == name);
+        for row in rows::<f32>(true, 2026, &keep)
+            .into_iter()
+            .chain(rows::<f64>(true, 2026, &keep))
+        {
+            println!(
+                "{} [{}] {} {}: {:.4} (p = {:.3e}, n = {})",
+                row.sampler, row.params, row.precision, row.test, row.statistic, row.p_value, row.n
+            );
+        }
+    }
+
+    #[test]
+    fn an_adaptive_rule_without_margin_is_caught() {
+        // Within tolerance in 90% of runs: rejected; in 96%: accepted.
+        let rows = calibrate_adaptive::<f64>("short", "", 1000, 1, 100.0, |s| (s % 10 != 0, 100));
+        assert!(rows[0].p_value < 1e-3, "{:?}", rows[0]);
+        assert_eq!(rows[1].p_value, 1.0);
+        let rows = calibrate_adaptive::<f64>("fine", "", 1000, 1, 100.0, |s| (s % 25 != 0, 100));
+        assert_eq!(rows[0].p_value, 1.0, "{:?}", rows[0]);
+        // Twice the oracle's calls: rejected.
+        let rows =
+            calibrate_adaptive::<f64>("costly", "", 1000, 1, 100.0, |s| (true, 190 + s % 20));
+        assert!(rows[1].p_value < 1e-10, "{:?}", rows[1]);
     }
 
     #[test]

@@ -1,12 +1,26 @@
-//! Run until the confidence half-width meets the target, or the budget runs out.
+//! Run until the error meets the target, with the target's coverage held by design.
+//!
+//! A run has two kinds of batch. **Pilot** batches only measure: their variance (and, for RQMC,
+//! the rate at which the replicates' variance falls as points are added) predicts how many
+//! terms the target needs. Once the pilot is large enough for the prediction to be reliable,
+//! a **final** batch of that many *fresh* terms (indices never used before; fresh replicates
+//! for RQMC) is drawn and the estimate comes from it alone. The final batch's size is fixed
+//! before any of its terms is seen, so its error is an ordinary fixed-size error: the
+//! optional-stopping bias of "stop the first time the half-width looks small enough" never
+//! enters. The prediction is inflated by one standard error of the pilot's own σ̂ and taken at
+//! the pilot's lower bound for |mean|, so that the target holds with at least the nominal
+//! probability. The final batch must confirm the target with its own half-width; if it does
+//! not (a pilot that missed a rare spike), it joins the pilot and a new final batch is drawn.
 
 use mc_core::{Float, UniformSource};
 
 use crate::{Accumulator, Estimate, EstimateError, Estimator, NonFinitePolicy};
 
-/// When to stop: the half-width of the `confidence_level` interval is at most
-/// max(`absolute_tolerance`, `relative_tolerance`·|mean|), checked after every batch, or
-/// `max_samples` terms have been spent.
+/// When to stop: the actual error should be at most max(`absolute_tolerance`,
+/// `relative_tolerance`·|integral|) with probability `confidence_level`; a run reports
+/// convergence when a final batch of fresh terms, sized from the pilot batches, has a
+/// `confidence_level` half-width within that target (see the module notes), and gives up
+/// when `max_samples` terms have been spent.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StoppingRule {
     /// The absolute half-width target (≥ 0).
@@ -17,8 +31,10 @@ pub struct StoppingRule {
     pub confidence_level: f64,
     /// The sample budget. Default 10⁸.
     pub max_samples: u64,
-    /// Terms per batch between checks (for replicated runs: the first batch per replicate,
-    /// then doubled each round, so QMC points stay in powers of 2). Default 1024.
+    /// The first pilot batch (for replicated runs: points per replicate, doubled at each
+    /// pilot look so that QMC points stay in powers of 2; final batches are powers of 2
+    /// times this). Later pilot batches and the final batch are sized from the observed
+    /// variance. Default 64.
     pub batch_size: u64,
     /// What to do with NaN and ±∞ terms. Default [`NonFinitePolicy::Reject`]: the run stops
     /// with [`EstimateError::NonFiniteTerms`] at the first look that sees one, and never
@@ -27,7 +43,8 @@ pub struct StoppingRule {
 }
 
 impl StoppingRule {
-    /// A rule with the given tolerances, 95% confidence, a budget of 10⁸ and batches of 1024.
+    /// A rule with the given tolerances, 95% confidence, a budget of 10⁸ and a first pilot
+    /// batch of 64.
     /// Errors if a tolerance is negative or NaN, or both are 0.
     pub fn new(absolute_tolerance: f64, relative_tolerance: f64) -> Result<Self, EstimateError> {
         let rule = Self {
@@ -35,7 +52,7 @@ impl StoppingRule {
             relative_tolerance,
             confidence_level: 0.95,
             max_samples: 100_000_000,
-            batch_size: 1024,
+            batch_size: 64,
             non_finite: NonFinitePolicy::Reject,
         };
         rule.validate()?;
@@ -119,16 +136,71 @@ impl StoppingRule {
 
 /// The result of an adaptive run.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct AdaptiveEstimate {
-    /// The estimate at the stop.
+    /// The estimate from the last final batch alone (fresh terms, sized from the pilot).
     pub estimate: Estimate,
-    /// The confidence half-width at the stop.
+    /// The confidence half-width of `estimate`.
     pub half_width: f64,
-    /// True only if the half-width met the target; false when the budget ran out first.
+    /// True only if the final batch's half-width met the target; false when the budget ran
+    /// out first.
     pub converged: bool,
+    /// Integrand calls spent in all: pilot and final terms, over every replicate.
+    pub calls: u64,
 }
 
-/// Adds batches of `rule.batch_size` terms until the rule is met or the budget is spent.
+/// The pilot's prediction of the terms a final batch needs.
+enum Prediction {
+    /// The pilot cannot predict yet (fewer than 2 terms, or a mean not yet distinguishable
+    /// from 0 under a purely relative target): grow it.
+    Unknown,
+    /// The final batch needs about this many terms (for replicated runs: points per replicate).
+    Terms(f64),
+}
+
+impl StoppingRule {
+    /// The half-width target the pilot plans for: the tolerance at the pilot's lower
+    /// one-standard-error bound for |mean|, so that a mean that came out high does not
+    /// loosen a relative target.
+    fn planning_target(&self, pilot: &Estimate) -> f64 {
+        let mean_low = (pilot.value.abs() - pilot.standard_error()).max(0.0);
+        self.target(mean_low)
+    }
+
+    /// The quantile the prediction uses: the normal's at `confidence_level`.
+    fn planning_quantile(&self) -> f64 {
+        crate::special::normal_quantile(0.5 + 0.5 * self.confidence_level)
+    }
+}
+
+/// One standard error of the pilot's σ̂, as a factor on σ̂: sd(s/σ) ≈ 1/√(2(n − 1)) for
+/// near-normal terms.
+fn sigma_inflation(degrees_of_freedom: u64) -> f64 {
+    1.0 + 1.0 / libm::sqrt(2.0 * degrees_of_freedom.max(1) as f64)
+}
+
+/// The final batch size for plain Monte Carlo: n = (z·σ̂·(1 + 1/√(2(n_pilot − 1)))/target)².
+fn predict_plain(rule: &StoppingRule, pilot: &Estimate) -> Prediction {
+    if pilot.samples < 2 {
+        return Prediction::Unknown;
+    }
+    let target = rule.planning_target(pilot);
+    let sigma = libm::sqrt(pilot.variance_of_mean * pilot.samples as f64);
+    if !(target > 0.0) || !sigma.is_finite() {
+        return Prediction::Unknown;
+    }
+    let scale = rule.planning_quantile() * sigma * sigma_inflation(pilot.degrees_of_freedom);
+    let terms = (scale / target) * (scale / target);
+    Prediction::Terms(terms.max(2.0))
+}
+
+/// Adds pilot batches until the variance predicts the terms needed, then draws a final batch
+/// of that many fresh terms and reports the estimate from it alone (see the module notes).
+///
+/// The pilot grows until it holds about n^(2/3) terms for a predicted final size n, which
+/// keeps both the pilot's cost and the prediction's error small against n; the whole run costs
+/// about 1.1–1.3× the smallest fixed sample size that meets the target, and the target holds
+/// in at least `confidence_level` of runs.
 ///
 /// ```
 /// use mc_estimate::{run_until, StoppingRule, UniformInterval};
@@ -138,6 +210,7 @@ pub struct AdaptiveEstimate {
 /// let result = run_until(&mut estimator, &mut Pcg32::new(1, 1), &rule).unwrap();
 /// assert!(result.converged);
 /// assert!(result.half_width <= 1e-3 * result.estimate.value);
+/// assert!(result.calls > result.estimate.samples);
 /// ```
 pub fn run_until<F, E, S>(
     estimator: &mut E,
@@ -150,33 +223,90 @@ where
     S: UniformSource<F> + ?Sized,
 {
     rule.validate()?;
-    let mut accumulator = Accumulator::new();
+    let mut pilot = Accumulator::new();
     let mut spent = 0u64;
     let mut critical = None;
+    let mut batch = rule.batch_size.min(rule.max_samples);
     loop {
-        let batch = rule.batch_size.min(rule.max_samples - spent);
-        estimator.accumulate(source, spent, batch, &mut accumulator);
+        // A pilot batch.
+        estimator.accumulate(source, spent, batch, &mut pilot);
         spent += batch;
-        rule.check_non_finite(accumulator.non_finite_count(), spent)?;
-        let estimate = accumulator.estimate_with(rule.non_finite);
+        rule.check_non_finite(pilot.non_finite_count(), spent)?;
+        let pilot_estimate = pilot.estimate_with(rule.non_finite);
+        let pilot_terms = pilot.count() + pilot.non_finite_count();
+        let remaining = rule.max_samples - spent;
+        let final_terms = match predict_plain(rule, &pilot_estimate) {
+            Prediction::Unknown => {
+                if remaining == 0 {
+                    let (half_width, _) = rule.is_met(&pilot_estimate, &mut critical)?;
+                    return Ok(AdaptiveEstimate {
+                        estimate: pilot_estimate,
+                        half_width,
+                        converged: false,
+                        calls: spent,
+                    });
+                }
+                batch = pilot_terms.max(1).min(remaining);
+                continue;
+            }
+            Prediction::Terms(terms) => terms,
+        };
+        // Grow the pilot to about n^(2/3) (at most ×4 per look) before trusting it.
+        let wanted_pilot = libm::cbrt(final_terms * final_terms);
+        if (pilot_terms as f64) < 0.5 * wanted_pilot && final_terms > pilot_terms as f64 {
+            let growth = (wanted_pilot - pilot_terms as f64).min(3.0 * pilot_terms as f64);
+            batch = (libm::ceil(growth) as u64).max(1).min(remaining);
+            if batch > 0 {
+                continue;
+            }
+        }
+        // The final batch: fresh terms, a size fixed before any of them is seen.
+        let size = if final_terms >= remaining as f64 {
+            remaining
+        } else {
+            libm::ceil(final_terms) as u64
+        };
+        let mut fresh = Accumulator::new();
+        if size > 0 {
+            estimator.accumulate(source, spent, size, &mut fresh);
+            spent += size;
+            rule.check_non_finite(fresh.non_finite_count(), spent)?;
+        }
+        let estimate = if size > 0 {
+            fresh.estimate_with(rule.non_finite)
+        } else {
+            pilot_estimate
+        };
         let (half_width, met) = rule.is_met(&estimate, &mut critical)?;
+        // Only a final batch can converge: a pilot that ran into the budget carries no margin.
+        let met = met && size > 0;
         if met || spent >= rule.max_samples {
             return Ok(AdaptiveEstimate {
                 estimate,
                 half_width,
                 converged: met,
+                calls: spent,
             });
         }
+        // Not confirmed: the final batch was a sample like any other; it joins the pilot,
+        // and the next look plans again from the larger pilot.
+        pilot.merge(&fresh);
+        batch = 0;
     }
 }
 
-/// Randomized QMC until the rule is met: `replicates` independent sources, each extended by
-/// doubling (batch, 2·batch, 4·batch, … points, so Sobol nets stay complete), with a
-/// t-interval over the replicate means. The budget counts points over all replicates.
+/// Randomized QMC until the rule is met, with the same pilot-then-fresh-final plan as
+/// [`run_until`]: `replicates` independent sources (`make_source(r)`, r = 0, 1, …) are extended
+/// by doubling (batch, 2·batch, 4·batch, … points, so Sobol nets stay complete) while the pilot
+/// measures the replicate means' variance and its rate of decay in the number of points m,
+/// V(m) ∝ m^(−β) (β from the last two looks, kept in [1, 3]). The final batch is `replicates`
+/// fresh sources (`make_source(r)` with r beyond every r used so far) of the predicted power of
+/// 2 points each, and the estimate is the t-interval over their means alone. The budget and
+/// [`AdaptiveEstimate::calls`] count points over all replicates.
 #[cfg(feature = "alloc")]
 pub fn run_replicated_until<F, E, S, M>(
     estimator: &mut E,
-    make_source: M,
+    mut make_source: M,
     replicates: u64,
     rule: &StoppingRule,
 ) -> Result<AdaptiveEstimate, EstimateError>
@@ -193,35 +323,121 @@ where
             what: "replicates beyond the first",
         });
     }
-    let mut sources: Vec<S> = (0..replicates).map(make_source).collect();
+    let mut sources: Vec<S> = (0..replicates).map(&mut make_source).collect();
+    let mut next_replicate = replicates;
     let mut accumulators: Vec<Accumulator> = (0..replicates).map(|_| Accumulator::new()).collect();
     let mut per_replicate = 0u64;
     let mut batch = rule.batch_size;
     let mut critical = None;
+    let mut spent = 0u64;
+    let mut previous: Option<(u64, f64)> = None;
+    let mut looks = 0u32;
     loop {
+        if spent.saturating_add(batch.saturating_mul(replicates)) > rule.max_samples {
+            // No room for another pilot look: report the pilot as it stands.
+            let estimate = replicate_estimate(&accumulators, rule)?;
+            let (half_width, met) = rule.is_met(&estimate, &mut critical)?;
+            // Only a final batch can converge: a pilot carries no margin.
+            let _ = met;
+            return Ok(AdaptiveEstimate {
+                estimate,
+                half_width,
+                converged: false,
+                calls: spent,
+            });
+        }
         for (source, accumulator) in sources.iter_mut().zip(accumulators.iter_mut()) {
             estimator.accumulate(source, per_replicate, batch, accumulator);
         }
         per_replicate += batch;
-        let mut means = Accumulator::new();
-        let mut non_finite = 0;
-        for accumulator in &accumulators {
-            means.push(accumulator.estimate_with(rule.non_finite).value);
-            non_finite += accumulator.non_finite_count();
+        spent += batch * replicates;
+        let non_finite: u64 = accumulators.iter().map(Accumulator::non_finite_count).sum();
+        rule.check_non_finite(non_finite, spent)?;
+        let pilot = replicate_estimate(&accumulators, rule)?;
+        let variance = pilot.variance_of_mean;
+        // The decay rate from the last two looks (points doubled between them).
+        let rate = match previous {
+            Some((points, earlier)) if earlier > 0.0 && variance > 0.0 => {
+                let ratio = libm::log2(earlier / variance)
+                    / libm::log2(per_replicate as f64 / points as f64);
+                if ratio.is_finite() {
+                    ratio.clamp(1.0, 3.0)
+                } else {
+                    1.0
+                }
+            }
+            _ => 1.0,
+        };
+        previous = Some((per_replicate, variance));
+        looks += 1;
+        batch = per_replicate;
+        let target = rule.planning_target(&pilot);
+        // Two looks at least, so that the rate is measured.
+        if !(target > 0.0) || !variance.is_finite() || looks < 2 {
+            continue;
         }
-        rule.check_non_finite(non_finite, per_replicate.saturating_mul(replicates))?;
-        let mut estimate = means.estimate_with(rule.non_finite);
-        estimate.non_finite = non_finite;
+        // Needed: z·√V(m_f) ≤ target, V(m_f) = V(m)·(m/m_f)^β, with √V inflated by the pilot's
+        // one-standard-error margin on σ̂ (R − 1 degrees of freedom); the final batch then has
+        // to confirm with its own Student-t half-width, a further margin for few replicates.
+        let inflation = sigma_inflation(pilot.degrees_of_freedom);
+        let z = rule.planning_quantile();
+        let needed_variance = (target / (z * inflation)) * (target / (z * inflation));
+        let factor = if variance <= needed_variance {
+            1.0
+        } else {
+            libm::pow(variance / needed_variance, 1.0 / rate)
+        };
+        let wanted = per_replicate as f64 * factor;
+        // Keep doubling the pilot until it is at least a quarter of the final size: the rate
+        // and the variance are measured near where they are used.
+        if wanted > 4.0 * per_replicate as f64 {
+            continue;
+        }
+        let mut final_points = rule.batch_size;
+        while (final_points as f64) < wanted {
+            final_points = final_points.saturating_mul(2);
+        }
+        if spent.saturating_add(final_points.saturating_mul(replicates)) > rule.max_samples {
+            continue;
+        }
+        let mut fresh: Vec<Accumulator> = Vec::new();
+        for _ in 0..replicates {
+            let mut source = make_source(next_replicate);
+            next_replicate += 1;
+            let mut accumulator = Accumulator::new();
+            estimator.accumulate(&mut source, 0, final_points, &mut accumulator);
+            fresh.push(accumulator);
+        }
+        spent += final_points * replicates;
+        let non_finite: u64 = fresh.iter().map(Accumulator::non_finite_count).sum();
+        rule.check_non_finite(non_finite, spent)?;
+        let estimate = replicate_estimate(&fresh, rule)?;
         let (half_width, met) = rule.is_met(&estimate, &mut critical)?;
-        let spent = per_replicate.saturating_mul(replicates);
-        let next_spent = spent.saturating_add(per_replicate.saturating_mul(replicates));
-        if met || next_spent > rule.max_samples {
+        if met {
             return Ok(AdaptiveEstimate {
                 estimate,
                 half_width,
-                converged: met,
+                converged: true,
+                calls: spent,
             });
         }
-        batch = per_replicate;
+        // Not confirmed: keep doubling the pilot and plan again.
     }
+}
+
+/// The t-estimate over replicate means under the rule's non-finite policy.
+#[cfg(feature = "alloc")]
+fn replicate_estimate(
+    accumulators: &[Accumulator],
+    rule: &StoppingRule,
+) -> Result<Estimate, EstimateError> {
+    let mut means = Accumulator::new();
+    let mut non_finite = 0;
+    for accumulator in accumulators {
+        means.push(accumulator.estimate_with(rule.non_finite).value);
+        non_finite += accumulator.non_finite_count();
+    }
+    let mut estimate = means.estimate_with(rule.non_finite);
+    estimate.non_finite = non_finite;
+    Ok(estimate)
 }
