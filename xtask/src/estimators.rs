@@ -383,7 +383,12 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
                 .expect("valid");
                 replicated(
                     &mut estimator,
-                    |r| Sequence::new(Sobol::new(SobolScramble::Owen, mc_rng::mix64(base ^ s) ^ r)),
+                    |r| {
+                        Sequence::strict(Sobol::new(
+                            SobolScramble::Owen,
+                            mc_rng::mix64(base ^ s) ^ r,
+                        ))
+                    },
                     8,
                     256,
                 )

@@ -108,7 +108,8 @@ impl core::fmt::Display for Estimate {
 
 impl Estimate {
     /// Whether the value and its error bar can be relied on as far as the terms go: false when
-    /// the value is not finite, the variance is NaN, or any term was non-finite under the
+    /// there were no terms (the estimate of 0 samples: value 0, variance +∞, the same from every
+    /// estimator), the value is not finite, the variance is NaN, or any term was non-finite under the
     /// default [`NonFinitePolicy::Reject`]. (A caller who chose [`NonFinitePolicy::CountAsZero`]
     /// or [`NonFinitePolicy::Skip`] has accepted such terms; their count stays in
     /// [`Estimate::non_finite`].)
@@ -127,7 +128,10 @@ impl Estimate {
     pub fn is_trustworthy(&self) -> bool {
         let terms_accepted =
             self.non_finite == 0 || self.non_finite_policy != NonFinitePolicy::Reject;
-        terms_accepted && self.value.is_finite() && !self.variance_of_mean.is_nan()
+        self.samples > 0
+            && terms_accepted
+            && self.value.is_finite()
+            && !self.variance_of_mean.is_nan()
     }
 
     /// √(variance of the mean).

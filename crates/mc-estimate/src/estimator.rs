@@ -19,7 +19,8 @@ pub trait Estimator<F: Float> {
     );
 
     /// The estimate from `samples` terms, with samples numbered from 0, under the default
-    /// [`NonFinitePolicy::Reject`] (a NaN or ±∞ term makes it untrustworthy).
+    /// [`NonFinitePolicy::Reject`] (a NaN or ±∞ term makes it untrustworthy). For 0 samples,
+    /// every estimator gives the same: value 0, variance +∞, not trustworthy.
     fn estimate<S: UniformSource<F> + ?Sized>(&mut self, source: &mut S, samples: u64) -> Estimate {
         self.estimate_with(source, samples, NonFinitePolicy::Reject)
     }
@@ -263,6 +264,10 @@ where
             let value = (self.integrand)(x);
             if pdf > F::ZERO {
                 into.push(value.into_f64() / pdf.into_f64());
+            } else if pdf.is_nan() {
+                // A NaN uniform (a strict QMC source out of range) or a broken sampler: a
+                // non-finite term, for the policy to judge, never a silent 0.
+                into.push(f64::NAN);
             } else {
                 if value != F::ZERO {
                     self.support_misses += 1;

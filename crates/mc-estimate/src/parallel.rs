@@ -35,10 +35,9 @@ where
 /// The most chunks whose partial results are held at once by [`estimate_parallel`].
 const WAVE: u64 = 1 << 12;
 
+/// The number of chunks; an error for chunks of 0 samples. Zero samples make zero chunks, and
+/// the estimate of 0 samples (value 0, variance +∞), as `estimate(source, 0)` gives everywhere.
 fn check(samples: u64, chunk_size: u64) -> Result<u64, EstimateError> {
-    if samples == 0 {
-        return Err(EstimateError::ZeroCount { what: "samples" });
-    }
     if chunk_size == 0 {
         return Err(EstimateError::ZeroCount {
             what: "samples per chunk",

@@ -9,7 +9,13 @@ use crate::{Accumulator, Estimate, EstimateError, Estimator, NonFinitePolicy};
 /// `samples_per_replicate` points each, and treats the R replicate means as i.i.d.:
 /// the value is their mean, the error a Student-t interval on R − 1 degrees of freedom.
 /// This is the error bar that stays honest for QMC, where points within one replicate are
-/// not independent.
+/// not independent. Zero replicates or zero points give the estimate of 0 samples (value 0,
+/// variance +∞, [`Estimate::is_trustworthy`] false), as `estimate(source, 0)` does everywhere.
+///
+/// Sources that are QMC sequences should be built to fail rather than fall back when the
+/// estimator needs more dimensions or points than the set has (`mc_qmc::Sequence::strict`):
+/// the out-of-range coordinates are then NaN, and under the default
+/// [`NonFinitePolicy::Reject`] the estimate reports itself untrustworthy.
 ///
 /// ```
 /// use mc_estimate::{replicated, UniformInterval};
@@ -56,13 +62,10 @@ where
     S: UniformSource<F>,
     M: FnMut(u64) -> S,
 {
-    if replicates == 0 {
-        return Err(EstimateError::ZeroCount { what: "replicates" });
-    }
-    if samples_per_replicate == 0 {
-        return Err(EstimateError::ZeroCount {
-            what: "samples per replicate",
-        });
+    if replicates == 0 || samples_per_replicate == 0 {
+        // No terms: the estimate of 0 samples, as from every estimator (value 0, variance +∞,
+        // not trustworthy), rather than R replicate means of nothing with a zero variance.
+        return Ok(Accumulator::new().estimate_with(policy));
     }
     let mut replicate_means = Accumulator::new();
     let mut non_finite = 0;

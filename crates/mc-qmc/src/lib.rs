@@ -67,7 +67,7 @@ pub use independent::{Independent, IndependentSource};
 pub use kronecker::{KRONECKER_MAX_DIMENSIONS, Kronecker};
 /// The traits this crate implements, re-exported so that depending on it alone is enough.
 pub use mc_core::{Float, UniformSource};
-pub use sequence::{Sequence, SequenceCursor};
+pub use sequence::{OutOfRange, Sequence, SequenceCursor};
 pub use sobol::{OwenSobol, SOBOL_DIMENSIONS, SOBOL_POINTS, Sobol, SobolScramble};
 pub use stratified::{LatinHypercube, Stratified};
 

@@ -54,9 +54,17 @@ impl Default for SequenceCursor {
 ///
 /// **Out of range.** [`UniformSource::next_1d`] cannot return an error. When the point set
 /// reports one (index or dimension beyond its limits), the first such error is kept and is
-/// returned by [`Sequence::error`], and the value returned instead is an independent uniform
-/// hashed from (index, dimension), so that the estimate stays unbiased though it loses its
-/// QMC convergence. Callers that want to fail fast use [`Sequence::try_next_1d`], or check
+/// returned by [`Sequence::error`], and what is returned instead is the caller's choice,
+/// [`OutOfRange`]:
+/// - [`Sequence::strict`] ([`OutOfRange::NotANumber`]): NaN, so that every term built on the
+///   coordinate is non-finite and an estimator that rejects non-finite terms (mc-estimate's
+///   default) reports the run as failed, even when the sequence itself is owned and dropped
+///   by the estimator (replicated and adaptive RQMC runs);
+/// - [`Sequence::new`] ([`OutOfRange::HashedUniform`]): an explicit fallback, an independent
+///   uniform hashed from (index, dimension), so that the estimate stays unbiased though it
+///   loses its QMC convergence; the error is still recorded.
+///
+/// Callers that want to fail fast use [`Sequence::try_next_1d`], or check
 /// [`Sequence::error`] at the end.
 ///
 /// ```
@@ -73,6 +81,18 @@ impl Default for SequenceCursor {
 /// );
 /// ```
 ///
+/// ```
+/// use mc_core::UniformSource;
+/// use mc_qmc::{OutOfRange, Sequence, Sobol, SobolScramble};
+/// let mut strict = Sequence::strict(Sobol::new(SobolScramble::Owen, 7));
+/// assert_eq!(strict.out_of_range(), OutOfRange::NotANumber);
+/// strict.start_sample(5);
+/// strict.skip_to_dimension(1024);
+/// let beyond: f64 = strict.next_1d();
+/// assert!(beyond.is_nan());
+/// assert!(strict.error().is_some());
+/// ```
+///
 /// **In order.** Consecutive indices are the fast path: the sequence keeps a
 /// [`SequenceCursor`], so a point set such as [`crate::Sobol`] steps each dimension from the
 /// previous point with one XOR. Jumps are allowed and give the same values.
@@ -84,7 +104,22 @@ pub struct Sequence<P> {
     index: u64,
     dimension: u32,
     error: Option<QmcError>,
+    out_of_range: OutOfRange,
     cursor: SequenceCursor,
+}
+
+/// What a [`Sequence`] returns for a coordinate its point set cannot supply (an index or a
+/// dimension beyond the set's limits). Either way the first error is kept in
+/// [`Sequence::error`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum OutOfRange {
+    /// NaN: the failure reaches every term built on the coordinate, and an estimator that
+    /// rejects non-finite terms reports it. [`Sequence::strict`].
+    NotANumber,
+    /// An independent uniform in [0, 1) hashed from (index, dimension): unbiased, without QMC
+    /// convergence. [`Sequence::new`], an explicit fallback.
+    HashedUniform,
 }
 
 /// Equal when the point sets, positions and recorded errors are: the cursor is a cache that
@@ -95,20 +130,44 @@ impl<P: PartialEq> PartialEq for Sequence<P> {
             && self.index == other.index
             && self.dimension == other.dimension
             && self.error == other.error
+            && self.out_of_range == other.out_of_range
     }
 }
 
 impl<P> Sequence<P> {
-    /// Starts at sample 0, dimension 0.
+    /// Starts at sample 0, dimension 0, with the fallback [`OutOfRange::HashedUniform`] for
+    /// coordinates the point set cannot supply (see [`Sequence::strict`] for the failing form).
     #[inline]
     pub const fn new(point_set: P) -> Self {
+        Self::with_out_of_range(point_set, OutOfRange::HashedUniform)
+    }
+
+    /// Starts at sample 0, dimension 0, returning NaN ([`OutOfRange::NotANumber`]) for any
+    /// coordinate the point set cannot supply: the form to hand to estimators that own and drop
+    /// their sources, so that a run needing more dimensions or points than the set has fails
+    /// instead of silently losing its QMC convergence.
+    #[inline]
+    pub const fn strict(point_set: P) -> Self {
+        Self::with_out_of_range(point_set, OutOfRange::NotANumber)
+    }
+
+    /// Starts at sample 0, dimension 0, with the given choice for out-of-range coordinates.
+    #[inline]
+    pub const fn with_out_of_range(point_set: P, out_of_range: OutOfRange) -> Self {
         Self {
             point_set,
             index: 0,
             dimension: 0,
             error: None,
+            out_of_range,
             cursor: SequenceCursor::new(),
         }
+    }
+
+    /// What this sequence returns for a coordinate its point set cannot supply.
+    #[inline]
+    pub const fn out_of_range(&self) -> OutOfRange {
+        self.out_of_range
     }
 
     /// The wrapped point set.
@@ -182,7 +241,10 @@ impl<F: Float, P: PointSet<F>> UniformSource<F> for Sequence<P> {
             Ok(x) => x,
             Err(error) => {
                 self.error.get_or_insert(error);
-                fallback_uniform(self.index, dimension)
+                match self.out_of_range {
+                    OutOfRange::NotANumber => F::nan(),
+                    OutOfRange::HashedUniform => fallback_uniform(self.index, dimension),
+                }
             }
         }
     }
@@ -197,7 +259,7 @@ impl<F: Float, P: PointSet<F>> UniformSource<F> for Sequence<P> {
 
     /// The whole point from [`PointSet::sample_point_in_sequence`]; if the point set reports
     /// an error, the point is drawn again one [`UniformSource::next_1d`] at a time, which
-    /// records the error and substitutes the same independent uniforms.
+    /// records the error and substitutes the same [`OutOfRange`] values.
     #[inline]
     fn next_point(&mut self, point: &mut [F]) {
         let first_dimension = self.dimension;

@@ -298,9 +298,11 @@ macro_rules! with_source {
     }};
 }
 
-/// The Owen-scrambled Sobol source of one replicate, as the adaptive RQMC run uses it.
+/// The Owen-scrambled Sobol source of one replicate, as the adaptive RQMC run uses it: strict,
+/// since the run owns and drops it, so that running out of dimensions or points makes NaN
+/// terms (and the run's `NonFiniteTerms` error) instead of a silent fallback.
 pub fn sobol_source(seed: u64) -> Sequence<Sobol> {
-    Sequence::new(Sobol::new(SobolScramble::Owen, seed))
+    Sequence::strict(Sobol::new(SobolScramble::Owen, seed))
 }
 
 fn check<P>(source: &Sequence<P>) -> Result<(), String> {
