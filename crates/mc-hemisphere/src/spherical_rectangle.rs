@@ -6,38 +6,70 @@ use mc_core::{Float, Sampler, Vector3, kernels, safe_sqrt};
 use crate::clamp_uniform;
 use crate::error::WarpError;
 
+/// √(a² + b²) through the values scaled by max(|a|, |b|), so that the squares of coordinates
+/// near the foot of a rectangle just above the point (10⁻²³ and below, in f32) do not
+/// underflow to 0.
+#[inline]
+fn hypot<F: Float>(a: F, b: F) -> F {
+    let m = a.abs().max(b.abs());
+    if m == F::ZERO {
+        return F::ZERO;
+    }
+    let (a, b) = (a / m, b / m);
+    m * kernels::sqrt(a * a + b * b)
+}
+
 /// y_b/r_b − y_a/r_a with r = √(d² + y²) and y_b − y_a = `width` ≥ 0 given exactly: when y_a
-/// and y_b have the same sign the difference is d²·width·(y_a + y_b)/(r_a r_b (y_b r_a + y_a r_b)),
-/// which does not cancel; otherwise the two terms have opposite signs and are subtracted
-/// directly.
+/// and y_b have the same sign the difference is (d/r_a)(d/r_b)·width·(y_a + y_b)/(y_b r_a +
+/// y_a r_b), which does not cancel (and underflows only where the exact value does);
+/// otherwise the two terms have opposite signs and are subtracted directly.
 #[inline]
 fn eta_difference<F: Float>(ya: F, yb: F, width: F, d: F) -> F {
-    let ra = kernels::sqrt(d * d + ya * ya);
-    let rb = kernels::sqrt(d * d + yb * yb);
-    if ya * yb > F::ZERO {
-        d * d * width * (ya + yb) / (ra * rb * (yb * ra + ya * rb))
+    let ra = hypot(d, ya);
+    let rb = hypot(d, yb);
+    if (ya > F::ZERO && yb > F::ZERO) || (ya < F::ZERO && yb < F::ZERO) {
+        (d / ra) * (d / rb) * width * (ya + yb) / (yb * ra + ya * rb)
     } else {
         yb / rb - ya / ra
     }
 }
 
-/// 1 − y/√(d² + y²), as d²/(r(r + y)) where the subtraction would cancel (y > 0).
+/// (η_d(y) − η_d(y₀))/(η_d(y₁) − η_d(y₀)) for y₀ ≤ y ≤ y₁, the fraction of the segment's
+/// η-range below y. Where the range underflows (y₀, y₁ of one sign and d/|y| below about
+/// 10⁻¹⁹ in f32), its d → 0 limit, η ≈ ±(1 − d²/(2y²)):
+/// (1/y₀² − 1/y²)/(1/y₀² − 1/y₁²) = (y − y₀)(y + y₀)·y₁²/(y²·(y₁ − y₀)(y₁ + y₀)), relative
+/// error O(d²/y²).
+#[inline]
+fn eta_fraction<F: Float>(y0: F, y: F, y1: F, width: F, d: F) -> F {
+    let total = eta_difference(y0, y1, width, d);
+    if total >= F::min_positive_value() / F::epsilon() {
+        return eta_difference(y0, y, y - y0, d) / total;
+    }
+    // Only a same-signed segment far from the foot (|y| ≥ |y₀| > 0) gets here.
+    if y == F::ZERO {
+        return F::ZERO;
+    }
+    let (a, b) = ((y - y0) / y, (y + y0) / y);
+    a * b * (y1 / width) * (y1 / (y1 + y0))
+}
+
+/// 1 − y/√(d² + y²), as (d/r)·(d/(r + y)) where the subtraction would cancel (y > 0).
 #[inline]
 fn one_minus_eta<F: Float>(y: F, d: F) -> F {
-    let r = kernels::sqrt(d * d + y * y);
+    let r = hypot(d, y);
     if y > F::ZERO {
-        d * d / (r * (r + y))
+        (d / r) * (d / (r + y))
     } else {
         F::ONE - y / r
     }
 }
 
-/// 1 + y/√(d² + y²), as d²/(r(r − y)) where the addition would cancel (y < 0).
+/// 1 + y/√(d² + y²), as (d/r)·(d/(r − y)) where the addition would cancel (y < 0).
 #[inline]
 fn one_plus_eta<F: Float>(y: F, d: F) -> F {
-    let r = kernels::sqrt(d * d + y * y);
+    let r = hypot(d, y);
     if y < F::ZERO {
-        d * d / (r * (r - y))
+        (d / r) * (d / (r - y))
     } else {
         F::ONE + y / r
     }
@@ -64,8 +96,18 @@ fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
     let d1 = l00 * l10 * l11 + v00.dot(v10) * l11 + v00.dot(v11) * l10 + v10.dot(v11) * l00;
     let d2 = l00 * l11 * l01 + v00.dot(v11) * l01 + v00.dot(v01) * l11 + v11.dot(v01) * l00;
     let by_triangles = F::TWO * (triple.atan2(d1) + triple.atan2(d2));
-    let triangle_rounding = l00 * l10 * l11 * triple / (triple * triple + d1 * d1)
-        + l00 * l11 * l01 * triple / (triple * triple + d2 * d2);
+    // A denominator within its own rounding (8ε·|p||q||r|) of 0 has no reliable sign, and
+    // atan2 then jumps between 0 and π (the triangles of a rectangle just above the point,
+    // where D = 4√2·h² vanishes in `F` while T = 4h does not): no bound, the foot sum is used.
+    let triangle_bound = |l: F, d: F| {
+        if d.abs() <= F::from_f64(8.0) * F::epsilon() * l {
+            F::infinity()
+        } else {
+            l * triple / (triple * triple + d * d)
+        }
+    };
+    let triangle_rounding =
+        triangle_bound(l00 * l10 * l11, d1) + triangle_bound(l00 * l11 * l01, d2);
     let foot = |x: F, y: F, l: F| (x * y).atan2(h * l);
     let terms = [
         foot(x1, y1, l11),
@@ -376,17 +418,22 @@ impl<F: Float> Sampler<F> for SphericalRectangle<F> {
             x0
         };
         // Step 2: y uniform in η_d(y) = y/√(d² + y²).
-        let d = kernels::sqrt(x * x + h * h);
-        let eta_y0 = y0 / kernels::sqrt(d * d + y0 * y0);
+        let d = hypot(x, h);
+        let eta_y0 = y0 / hypot(d, y0);
         let eta = eta_y0 + u[1] * eta_difference(y0, y1, self.wy, d);
         let one_minus = (F::ONE - u[1]) * one_minus_eta(y0, d) + u[1] * one_minus_eta(y1, d);
         let one_plus = (F::ONE - u[1]) * one_plus_eta(y0, d) + u[1] * one_plus_eta(y1, d);
-        let y = eta * d / safe_sqrt(one_minus * one_plus);
+        // The two square roots apart: their product may underflow where each is representable.
+        let y = eta * d / (safe_sqrt(one_minus) * safe_sqrt(one_plus));
         let y = if y > y0 {
             if y < y1 { y } else { y1 }
         } else {
             y0
         };
+        // (x, y, h) scaled by its largest coordinate before normalizing: near the foot of a
+        // rectangle just above the point all three are tiny and their squares underflow.
+        let m = x.abs().max(y.abs()).max(h);
+        let (x, y, h) = (x / m, y / m, h / m);
         let [x_axis, y_axis, z_axis] = self.axes;
         let w = x_axis * x + y_axis * y + z_axis * h;
         w * (F::ONE / w.length())
@@ -411,9 +458,8 @@ impl<F: Float> Sampler<F> for SphericalRectangle<F> {
         let x = x.max(x0).min(x1);
         let y = y.max(y0).min(y1);
         let u0 = rectangle_solid_angle(x0, y0, x - x0, self.wy, h) * self.density;
-        let d = kernels::sqrt(x * x + h * h);
-        let total = eta_difference(y0, y1, self.wy, d);
-        let u1 = eta_difference(y0, y, y - y0, d) / total;
+        let d = hypot(x, h);
+        let u1 = eta_fraction(y0, y, y1, self.wy, d);
         [clamp_uniform(u0), clamp_uniform(u1)]
     }
 

@@ -41,6 +41,17 @@ fn barycentric_tolerance<F: Float>() -> F {
     F::from_f64(4.0) * F::epsilon()
 }
 
+/// |v| through v scaled by its largest coordinate, so that neither the squares of a needle's
+/// tiny normal (1e-20 squared is below f32's range) nor those of huge coordinates leave `F`.
+#[inline]
+fn scaled_length<F: Float>(v: F::Vec3) -> F {
+    let m = v.x().abs().max(v.y().abs()).max(v.z().abs());
+    if m == F::ZERO {
+        return F::ZERO;
+    }
+    F::Vec3::new(v.x() / m, v.y() / m, v.z() / m).length() * m
+}
+
 #[inline]
 fn inside_reference<F: Float>(b: [F; 3]) -> bool {
     let tol = barycentric_tolerance::<F>();
@@ -131,10 +142,10 @@ impl<F: Float> Sampler<F> for UniformTriangle {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TriangleSurface<F: Float> {
     vertices: [F::Vec3; 3],
-    /// (p₁ − p₀) × (p₂ − p₀), twice the area along the normal.
-    scaled_normal: F::Vec3,
-    /// |scaled_normal|².
-    normal_length_squared: F,
+    /// (p₁ − p₀) × (p₂ − p₀) divided by its length.
+    unit_normal: F::Vec3,
+    /// |(p₁ − p₀) × (p₂ − p₀)|, twice the area.
+    twice_area: F,
     area: F,
     density: F,
 }
@@ -145,7 +156,10 @@ impl<F: Float> TriangleSurface<F> {
     /// # Errors
     /// [`WarpError::NonFiniteVector`] for a NaN or infinite coordinate (index of the vertex);
     /// [`WarpError::DegenerateTriangle`] when the vertices are collinear in `F` (zero area) or
-    /// the area is so small or large that 1/area is not a finite positive number.
+    /// the area is so small or large that it or 1/area is not a finite positive number (the
+    /// cross product of the edges must be finite: coordinates up to about 10¹⁹ in f32). The
+    /// normal's length is taken in a scaled form, so a needle whose squared normal length
+    /// underflows (1 × 10⁻²⁰ in f32) is still measured exactly.
     pub fn new(p0: F::Vec3, p1: F::Vec3, p2: F::Vec3) -> Result<Self, WarpError> {
         let vertices = [p0, p1, p2];
         for (index, v) in vertices.iter().enumerate() {
@@ -157,18 +171,18 @@ impl<F: Float> TriangleSurface<F> {
             }
         }
         let scaled_normal = (p1 - p0).cross(p2 - p0);
-        let normal_length_squared = scaled_normal.length_squared();
-        let area = F::HALF * mc_core::kernels::sqrt(normal_length_squared);
+        let twice_area = scaled_length::<F>(scaled_normal);
+        let area = F::HALF * twice_area;
         let density = F::ONE / area;
-        if !(area > F::ZERO && density.is_finite() && normal_length_squared.is_finite()) {
+        if !(area > F::ZERO && area.is_finite() && density.is_finite()) {
             return Err(WarpError::DegenerateTriangle {
                 measure: area.into_f64(),
             });
         }
         Ok(Self {
             vertices,
-            scaled_normal,
-            normal_length_squared,
+            unit_normal: scaled_normal * (F::ONE / twice_area),
+            twice_area,
             area,
             density,
         })
@@ -189,17 +203,18 @@ impl<F: Float> TriangleSurface<F> {
     /// The unit normal (p₁ − p₀) × (p₂ − p₀)/|…| (right-handed in the vertex order).
     #[inline]
     pub fn normal(&self) -> F::Vec3 {
-        self.scaled_normal * (F::ONE / (F::TWO * self.area))
+        self.unit_normal
     }
 
     /// The barycentrics (b₀, b₁, b₂) of a point, from the areas of the sub-triangles it forms
     /// with the edges (projected on the normal, so a point off the plane gets those of its
-    /// projection).
+    /// projection): ((x − p₀) × (p₂ − p₀))·n̂ / |(p₁ − p₀) × (p₂ − p₀)| and its like, with the
+    /// unit normal n̂, so nothing is squared.
     #[inline]
     pub fn barycentrics(&self, x: F::Vec3) -> [F; 3] {
         let [p0, p1, p2] = self.vertices;
-        let n = self.scaled_normal;
-        let inv = F::ONE / self.normal_length_squared;
+        let n = self.unit_normal;
+        let inv = F::ONE / self.twice_area;
         let b1 = (x - p0).cross(p2 - p0).dot(n) * inv;
         let b2 = (p1 - p0).cross(x - p0).dot(n) * inv;
         // b₀ from its own sub-triangle rather than 1 − b₁ − b₂, precise near p₀'s opposite edge.
@@ -216,13 +231,11 @@ impl<F: Float> TriangleSurface<F> {
     #[inline]
     fn on_plane(&self, x: F::Vec3) -> bool {
         let [p0, p1, p2] = self.vertices;
-        let scale = (p1 - p0)
-            .length_squared()
-            .max((p2 - p0).length_squared())
-            .max((x - p0).length_squared());
-        let off = (x - p0).dot(self.scaled_normal);
-        off * off
-            <= F::from_f64(256.0) * F::epsilon() * F::epsilon() * scale * self.normal_length_squared
+        let scale = scaled_length::<F>(p1 - p0)
+            .max(scaled_length::<F>(p2 - p0))
+            .max(scaled_length::<F>(x - p0));
+        let off = (x - p0).dot(self.unit_normal);
+        off.abs() <= F::from_f64(16.0) * F::epsilon() * scale
     }
 }
 
