@@ -603,7 +603,11 @@ impl<F: Float> LogNormal<F> {
     /// [`InversionError::InvalidParameter`] with `"mu"` if μ is NaN or infinite; with
     /// `"sigma"` if σ is NaN, ≤ 0 or infinite; and with `"sigma"` (value σ) if, with this μ,
     /// the largest sample overflows `F`, the smallest underflows to 0, or the density's peak
-    /// over the samples' range overflows `F`.
+    /// over the samples' range overflows `F`; and with `"sigma"` if σ is so small that
+    /// rounding the samples to `F` (by up to ε/2 relative) moves their z = (ln x − μ)/σ so far
+    /// that the density there is 0 where the exact one is representable (depending on μ, f32
+    /// refuses σ from about 3·10⁻⁹ to 2·10⁻⁷ down, f64 from about 10⁻¹⁶ to 10⁻¹⁴; an exact
+    /// e^μ, μ = 0, is accepted again once σ is so small that every sample rounds to 1).
     pub fn new(mu: F, sigma: F) -> Result<Self, InversionError> {
         let mu64 = check_finite("mu", mu.into_f64())?;
         let sigma64 = check_finite_positive("sigma", sigma.into_f64())?;
@@ -634,7 +638,80 @@ impl<F: Float> LogNormal<F> {
                 requirement: "must be > 0 and small enough that the extreme samples and the peak density are finite",
             });
         }
+        if !log_normal.rounding_keeps_density() {
+            return Err(InversionError::InvalidParameter {
+                name: "sigma",
+                value: sigma64,
+                requirement: "must be large enough that rounding a sample to F leaves its \
+                              density positive wherever the exact density is representable \
+                              (depending on mu, f32 refuses sigma below about 3e-9 to 2e-7, \
+                              f64 below about 1e-16 to 1e-14, except where all samples round \
+                              to one float at which the density is positive)",
+            });
+        }
         Ok(log_normal)
+    }
+
+    /// Whether the density `pdf` gives at every sample is positive and finite wherever the
+    /// exact density at the sample's z is representable (within e of the smallest positive
+    /// `F`, as the deep tails may underflow).
+    ///
+    /// Rounding e^(μ + σz) to `F` moves ln x by up to ε/2 (in `F`'s normal range), f64's exp
+    /// and ln add about 2⁻⁵²·(1 + |μ|), so the z that `pdf` recovers moves by
+    /// Δ = (ε/2 + 2⁻⁵²·(1 + |μ|))/σ and ln p by at most
+    /// Δ·(Z + σ + Δ/2) over the samples' |z| ≤ Z. Where that is at most 1 every density is
+    /// within a factor e of the exact one. Otherwise σ is tiny (for |μ| ≤ 1, below about
+    /// 8.5·10⁻⁷ in f32 and 1.3·10⁻¹⁴ in f64), and the floats between the extreme samples are
+    /// checked one by one if there are at most 4096 of them (a few hundred in f32 at the
+    /// bound; more are refused, conservatively): when all round to the nearest `F` of e^μ, as
+    /// for μ = 1 and σ below 10⁻¹⁰ in f32, z = (ln x − μ)/σ is huge and the density 0 at
+    /// every u.
+    fn rounding_keeps_density(&self) -> bool {
+        let floor = smallest_uniform::<F>();
+        let lowest_z = standard_quantile(0.0, floor, F::MANTISSA_DIGITS > 24);
+        let highest_z = standard_quantile(
+            F::ONE_MINUS_EPSILON.into_f64(),
+            floor,
+            F::MANTISSA_DIGITS > 24,
+        );
+        let z_bound = lowest_z.abs().max(highest_z.abs());
+        let shift =
+            (0.5 * F::epsilon().into_f64() + f64::EPSILON * (1.0 + self.mu.abs())) / self.sigma;
+        if shift * (z_bound + self.sigma + 0.5 * shift) <= 1.0 {
+            return true;
+        }
+        let ln_smallest =
+            mc_core::kernels::ln_f64((F::min_positive_value() * F::epsilon()).into_f64());
+        let (lowest, highest) = (self.sample(F::ZERO), self.sample(F::ONE_MINUS_EPSILON));
+        let mut x = lowest;
+        for _ in 0..4096 {
+            let p = self.pdf(x);
+            if !(p.is_finite() && p > F::ZERO) {
+                // Allowed only where the exact density of every z rounding to x underflows:
+                // the z nearest the peak (≈ 0) within Δ of the recovered one.
+                let z = (mc_core::kernels::ln_f64(x.into_f64()) - self.mu) / self.sigma;
+                let nearest = if z - shift > 0.0 {
+                    z - shift
+                } else if z + shift < 0.0 {
+                    z + shift
+                } else {
+                    0.0
+                };
+                let nearest = nearest.max(lowest_z).min(highest_z);
+                let ln_exact = -0.5 * nearest * nearest
+                    - mc_core::kernels::ln_f64(self.sigma)
+                    - (self.mu + self.sigma * nearest)
+                    - LN_SQRT_TWO_PI;
+                if !(p == F::ZERO && ln_exact < ln_smallest + 1.0) {
+                    return false;
+                }
+            }
+            if x >= highest {
+                return true;
+            }
+            x = x.next_up();
+        }
+        false
     }
 
     /// μ, the mean of ln X.
