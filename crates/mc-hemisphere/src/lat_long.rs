@@ -70,7 +70,15 @@ pub fn solid_angle_to_uv_pdf<F: Float>(pdf_solid_angle: F, sin_theta: F) -> F {
 /// v → 1) instead of the ulp of π that sin(πv) would lose; the same sin θ feeds the density.
 ///
 /// **Density** of a uniform (u, v): 1/(2π² sin θ) with respect to **solid angle**; +∞ at the
-/// two poles (only u₁ = 0 reaches one). **Inverse**: u = φ/(2π), v = atan2(sin θ, cos θ)/π in
+/// two poles. It is +∞ in `F` wherever 1/(2π² sin θ) exceeds `F`'s range: at u₁ = 0 (the
+/// only uniform that reaches the pole itself) and for u₁ below about 5·10⁻⁴¹ in f32
+/// (sin θ = πu₁ < 1/(2π²·`F::MAX`); about 9·10⁻³¹¹ in f64, i.e. only subnormal u₁); near
+/// u₁ → 1 it stays finite (1 − u₁ ≥ ε/2). [`Sampler::sample_with_pdf`] takes sin θ from u;
+/// [`Sampler::pdf`] recomputes it from the direction in the frame, which agrees to a few ε
+/// relative for the axis-aligned frames, but a frame off the axes rounds every direction by
+/// about ε absolutely, which moves the recomputed 1/(2π² sin θ) by about ε/sin θ relative
+/// and, for u₁ up to about ε/π, rounds the direction onto the pole, where `pdf` is +∞ while
+/// `sample_with_pdf` is finite. **Inverse**: u = φ/(2π), v = atan2(sin θ, cos θ)/π in
 /// the frame; within about 8ε of the input away from the poles and the seam u ≈ 0 (in f64; the
 /// frame's rounding adds a few ε in f32).
 ///
