@@ -11,15 +11,15 @@
 //!   gives the p-value outside the band.
 //! - **z-score**: (mean of the S estimates − truth)/(spread/√S). H₀: unbiased; two-sided normal.
 
-use mc_core::{Float, Vector3};
+use mc_core::{Float, Sampler, Vector3};
 use mc_estimate::{
     Antithetic, ControlVariate, DirectLighting, EnvironmentLight, Estimate, Estimator,
-    ImportanceSampled, Light, LightingStrategy, MisHeuristic, PolygonSampling, RectangleLight,
-    SphereLight, StoppingRule, StratifiedInterval, TriangleLight, UniformBox, UniformInterval,
-    replicated, run_until,
+    ImportanceSampled, Light, LightingStrategy, MisHeuristic, NonFinitePolicy, PolygonSampling,
+    RectangleLight, SphereLight, StoppingRule, StratifiedInterval, TriangleLight, UniformBox,
+    UniformInterval, replicated, run_until,
 };
 use mc_hemisphere::LatLong;
-use mc_inversion::Exponential;
+use mc_inversion::{Exponential, StandardNormal};
 use mc_qmc::{Sequence, Sobol, SobolScramble};
 use mc_rng::Pcg32;
 use statrs::function::erf::erfc;
@@ -424,6 +424,112 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
                 )
             },
         ));
+    }
+    // Heavy tails and singularities (issue 16). The call payoff (e^Z − 1)⁺ with Z = Φ⁻¹(u) has
+    // E = e^(1/2)Φ(1) − 1/2; ∫₀¹ x^(−1/4) = 4/3 (finite variance 2/9, infinite fourth moment);
+    // ∫₀¹ x^(−1/2) = 2 (infinite variance).
+    let call_truth = 0.5f64.exp() * 0.841_344_746_068_542_9 - 0.5;
+    let call = |u: F| {
+        let z: F = StandardNormal.sample(u);
+        (z.exp() - F::ONE).max(F::ZERO)
+    };
+    if keep("mc-call-payoff") {
+        let base = stream("mc-call-payoff");
+        rows.extend(calibrate::<F>(
+            "mc-call-payoff",
+            "(e^Z − 1)⁺, Z = Φ⁻¹(u), N=1000",
+            call_truth,
+            seeds,
+            base,
+            true,
+            |s| {
+                UniformInterval::new(F::ZERO, F::ONE, call)
+                    .expect("valid")
+                    .estimate(&mut Pcg32::from_seed_and_index(base, s), 1000)
+            },
+        ));
+    }
+    if keep("mc-quarter-root-singularity") {
+        let base = stream("mc-quarter-root-singularity");
+        rows.extend(calibrate::<F>(
+            "mc-quarter-root-singularity",
+            "∫₀¹ x^(−1/4), N=1000",
+            4.0 / 3.0,
+            seeds,
+            base,
+            true,
+            |s| {
+                UniformInterval::new(F::ZERO, F::ONE, |x: F| F::ONE / x.sqrt().sqrt())
+                    .expect("valid")
+                    .estimate_with(
+                        &mut Pcg32::from_seed_and_index(base, s),
+                        1000,
+                        NonFinitePolicy::Reject,
+                    )
+            },
+        ));
+    }
+    if keep("non-finite-as-zero") {
+        // x on [0, 0.9), NaN on [0.9, 1) counted as 0: ∫ = 0.405, calibrated like any other.
+        let base = stream("non-finite-as-zero");
+        let cut = F::from_f64(0.9);
+        rows.extend(calibrate::<F>(
+            "non-finite-as-zero",
+            "x·1[x < 0.9], NaN beyond counted as 0, N=1000",
+            0.405,
+            seeds,
+            base,
+            true,
+            |s| {
+                UniformInterval::new(F::ZERO, F::ONE, |x: F| if x < cut { x } else { F::nan() })
+                    .expect("valid")
+                    .estimate_with(
+                        &mut Pcg32::from_seed_and_index(base, s),
+                        1000,
+                        NonFinitePolicy::CountAsZero,
+                    )
+            },
+        ));
+    }
+    // Today's RQMC t-interval on heavy tails: known under-coverage (issue 16, not yet fixed).
+    // Kept as must-be-rejected rows, so the suite shows the coverage and notices a fix.
+    for (name, params, truth, singular) in [
+        (
+            "rqmc-edge-singularity",
+            "∫₀¹ x^(−1/2), 8 scrambles × 512 (known under-coverage)",
+            2.0,
+            true,
+        ),
+        (
+            "rqmc-call-payoff",
+            "(e^Z − 1)⁺, Z = Φ⁻¹(u), 8 scrambles × 512 (known under-coverage)",
+            call_truth,
+            false,
+        ),
+    ] {
+        if keep(name) {
+            let base = stream(name);
+            let mut coverage = calibrate::<F>(name, params, truth, seeds, base, false, |s| {
+                let integrand = |x: F| {
+                    if singular { F::ONE / x.sqrt() } else { call(x) }
+                };
+                replicated(
+                    &mut UniformInterval::new(F::ZERO, F::ONE, integrand).expect("valid"),
+                    |r| {
+                        Sequence::strict(Sobol::new(
+                            SobolScramble::Owen,
+                            mc_rng::mix64(base ^ s) ^ r,
+                        ))
+                    },
+                    8,
+                    512,
+                )
+                .expect("positive counts")
+            });
+            coverage.truncate(1);
+            coverage[0].mutant = true;
+            rows.extend(coverage);
+        }
     }
     if keep("stratified-interval") {
         let base = stream("stratified-interval");

@@ -82,7 +82,9 @@ pub use lights::EnvironmentLight;
 pub use lights::{
     DiskLight, Light, LightSample, PolygonSampling, RectangleLight, SphereLight, TriangleLight,
 };
-pub use replicated::{replicated, replicated_with};
+pub use replicated::{
+    ReplicatedEstimate, replicated, replicated_with, replicated_with_diagnostics,
+};
 pub use special::{normal_quantile, student_t_quantile};
 pub use uniform::CanonicalUniform;
 pub use variance_reduction::{Antithetic, ControlVariate, StratifiedInterval, jitter};

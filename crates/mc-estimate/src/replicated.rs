@@ -51,7 +51,7 @@ where
 /// (under [`NonFinitePolicy::Reject`], one makes the estimate untrustworthy).
 pub fn replicated_with<F, E, S, M>(
     estimator: &mut E,
-    mut make_source: M,
+    make_source: M,
     replicates: u64,
     samples_per_replicate: u64,
     policy: NonFinitePolicy,
@@ -62,21 +62,112 @@ where
     S: UniformSource<F>,
     M: FnMut(u64) -> S,
 {
+    replicated_with_diagnostics(
+        estimator,
+        make_source,
+        replicates,
+        samples_per_replicate,
+        policy,
+    )
+    .map(|report| report.estimate)
+}
+
+/// A replicated (RQMC) estimate with a diagnostic of how far its t-interval can be trusted.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct ReplicatedEstimate {
+    /// The estimate: the same as [`replicated_with`] gives.
+    pub estimate: Estimate,
+    /// The replicate means' adjusted sample skewness
+    /// G₁ = √(R(R − 1))/(R − 2) · m₃/m₂^(3/2); NaN for fewer than 3 replicates or equal means.
+    /// Strongly right-skewed replicates (an integrand unbounded at the edge of the cube, a
+    /// payoff after an inverse-normal map) make the t-interval under-cover, with the misses
+    /// on the side of the tail.
+    pub skewness: f64,
+}
+
+impl ReplicatedEstimate {
+    /// The standard error of [`ReplicatedEstimate::skewness`] for normal replicate means,
+    /// √(6R(R − 1)/((R − 2)(R + 1)(R + 3))); NaN for fewer than 3 replicates.
+    pub fn skewness_standard_error(&self) -> f64 {
+        let r = self.estimate.samples as f64;
+        if self.estimate.samples < 3 {
+            return f64::NAN;
+        }
+        libm::sqrt(6.0 * r * (r - 1.0) / ((r - 2.0) * (r + 1.0) * (r + 3.0)))
+    }
+
+    /// Whether the replicates' skewness is more than two of its standard errors from 0 (or
+    /// cannot be computed): then the t-interval is fragile, and its coverage may be well below
+    /// the nominal level. A false alarm for normal replicate means about 5% of the time.
+    pub fn is_fragile(&self) -> bool {
+        !(libm::fabs(self.skewness) <= 2.0 * self.skewness_standard_error())
+    }
+}
+
+/// [`replicated_with`], with the replicate means' skewness as a diagnostic
+/// ([`ReplicatedEstimate`]). The skewness is accumulated on the fly (Terriberry's update), so
+/// no replicate mean is stored.
+///
+/// ```
+/// use mc_estimate::{replicated_with_diagnostics, NonFinitePolicy, UniformInterval};
+/// use mc_rng::Pcg32;
+/// let mut estimator = UniformInterval::new(0.0f64, 1.0, |x: f64| x).unwrap();
+/// let report = replicated_with_diagnostics(
+///     &mut estimator, |r| Pcg32::from_seed_and_index(9, r), 16, 1024, NonFinitePolicy::Reject,
+/// ).unwrap();
+/// assert!(report.skewness.abs() <= 4.0 * report.skewness_standard_error());
+/// ```
+pub fn replicated_with_diagnostics<F, E, S, M>(
+    estimator: &mut E,
+    mut make_source: M,
+    replicates: u64,
+    samples_per_replicate: u64,
+    policy: NonFinitePolicy,
+) -> Result<ReplicatedEstimate, EstimateError>
+where
+    F: Float,
+    E: Estimator<F>,
+    S: UniformSource<F>,
+    M: FnMut(u64) -> S,
+{
     if replicates == 0 || samples_per_replicate == 0 {
         // No terms: the estimate of 0 samples, as from every estimator (value 0, variance +∞,
         // not trustworthy), rather than R replicate means of nothing with a zero variance.
-        return Ok(Accumulator::new().estimate_with(policy));
+        return Ok(ReplicatedEstimate {
+            estimate: Accumulator::new().estimate_with(policy),
+            skewness: f64::NAN,
+        });
     }
     let mut replicate_means = Accumulator::new();
     let mut non_finite = 0;
+    // Terriberry's streaming central moments of the replicate means.
+    let (mut count, mut mean, mut m2, mut m3) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for replicate in 0..replicates {
         let mut source = make_source(replicate);
         let mut inside = Accumulator::new();
         estimator.accumulate(&mut source, 0, samples_per_replicate, &mut inside);
         non_finite += inside.non_finite_count();
-        replicate_means.push(inside.estimate_with(policy).value);
+        let value = inside.estimate_with(policy).value;
+        replicate_means.push(value);
+        if value.is_finite() {
+            let previous = count;
+            count += 1.0;
+            let delta = value - mean;
+            let delta_n = delta / count;
+            let term = delta * delta_n * previous;
+            mean += delta_n;
+            m3 += term * delta_n * (count - 2.0) - 3.0 * delta_n * m2;
+            m2 += term;
+        }
     }
     let mut estimate = replicate_means.estimate_with(policy);
     estimate.non_finite += non_finite;
-    Ok(estimate)
+    let skewness = if count >= 3.0 && m2 > 0.0 {
+        let g1 = libm::sqrt(count) * m3 / (m2 * libm::sqrt(m2));
+        g1 * libm::sqrt(count * (count - 1.0)) / (count - 2.0)
+    } else {
+        f64::NAN
+    };
+    Ok(ReplicatedEstimate { estimate, skewness })
 }

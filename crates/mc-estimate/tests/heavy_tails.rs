@@ -1,0 +1,107 @@
+//! Heavy tails under RQMC: the replicates' skewness diagnostic, exact on known replicate means,
+//! and flagging the integrands whose t-intervals under-cover (x^(−1/2) at the cube's edge, a
+//! call payoff after an inverse-normal map) far more often than a smooth one.
+
+use mc_core::{Float, Sampler, UniformSource};
+use mc_estimate::*;
+use mc_inversion::StandardNormal;
+use mc_qmc::{Sequence, Sobol, SobolScramble};
+
+/// A source whose every coordinate is one constant: replicate r's mean of x is exactly it.
+struct Constant(f64);
+impl UniformSource<f64> for Constant {
+    fn start_sample(&mut self, _index: u64) {}
+    fn next_1d(&mut self) -> f64 {
+        self.0
+    }
+}
+
+#[test]
+fn skewness_is_the_adjusted_sample_skewness_of_the_replicate_means() {
+    let values = [0.1, 0.2, 0.25, 0.3, 0.9];
+    let mut estimator = UniformInterval::new(0.0f64, 1.0, |x: f64| x).unwrap();
+    let report = replicated_with_diagnostics(
+        &mut estimator,
+        |r| Constant(values[r as usize]),
+        5,
+        3,
+        NonFinitePolicy::Reject,
+    )
+    .unwrap();
+    // Two-pass reference.
+    let n = values.len() as f64;
+    let mean = values.iter().sum::<f64>() / n;
+    let m2 = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
+    let m3 = values.iter().map(|v| (v - mean).powi(3)).sum::<f64>() / n;
+    let expected = m3 / m2.powf(1.5) * (n * (n - 1.0)).sqrt() / (n - 2.0);
+    assert!(
+        (report.skewness - expected).abs() <= 1e-12,
+        "{} vs {expected}",
+        report.skewness
+    );
+    assert!(expected > 1.5);
+    assert_eq!(report.estimate.samples, 5);
+    assert!((report.estimate.value - mean).abs() <= 1e-15);
+    // SE for R = 5: √(6·5·4/(3·6·8)) = √(120/144).
+    assert!((report.skewness_standard_error() - (120.0f64 / 144.0).sqrt()).abs() <= 1e-15);
+    // Equal means: no skewness to speak of, and fragile (it cannot be judged).
+    let flat = replicated_with_diagnostics(
+        &mut estimator,
+        |_| Constant(0.5),
+        4,
+        3,
+        NonFinitePolicy::Reject,
+    )
+    .unwrap();
+    assert!(flat.skewness.is_nan() && flat.is_fragile());
+}
+
+/// The fraction of 200 seeds whose 8 replicates of 512 Owen-scrambled Sobol points are flagged
+/// fragile, and the fraction whose t-interval covers `truth`.
+fn fragile_and_covered(truth: f64, f: impl Fn(f64) -> f64 + Copy) -> (f64, f64) {
+    let (mut fragile, mut covered) = (0, 0);
+    for seed in 0..200u64 {
+        let mut estimator = UniformInterval::new(0.0f64, 1.0, f).unwrap();
+        let report = replicated_with_diagnostics(
+            &mut estimator,
+            |r| Sequence::strict(Sobol::new(SobolScramble::Owen, mc_rng::mix64(seed) ^ r)),
+            8,
+            512,
+            NonFinitePolicy::Reject,
+        )
+        .unwrap();
+        fragile += u32::from(report.is_fragile());
+        covered += u32::from(
+            report
+                .estimate
+                .confidence_interval(0.95)
+                .unwrap()
+                .contains(truth),
+        );
+    }
+    (f64::from(fragile) / 200.0, f64::from(covered) / 200.0)
+}
+
+#[test]
+fn the_diagnostic_flags_heavy_tails_and_not_smooth_integrands() {
+    let (smooth_fragile, smooth_covered) = fragile_and_covered(1f64.exp() - 1.0, |x: f64| x.exp());
+    let (edge_fragile, edge_covered) = fragile_and_covered(2.0, |x: f64| 1.0 / x.sqrt());
+    let normal_cdf_1 = 0.841_344_746_068_542_9;
+    let call = (0.5f64).exp() * normal_cdf_1 - 0.5;
+    let (call_fragile, call_covered) = fragile_and_covered(call, |u: f64| {
+        let z: f64 = StandardNormal.sample(u);
+        (z.exp() - 1.0).max(0.0)
+    });
+    println!(
+        "fragile / covered: smooth {smooth_fragile} / {smooth_covered}, x^(-1/2) {edge_fragile} / {edge_covered}, call {call_fragile} / {call_covered}"
+    );
+    // Normal replicate means are flagged about 5% of the time (binomial, 200 seeds: ≤ 12% at
+    // a false-alarm rate below 10⁻⁴); the heavy tails far more often.
+    assert!(smooth_fragile <= 0.12);
+    assert!(edge_fragile >= 0.3 && call_fragile >= 0.2);
+    // Today's t-interval under-covers on both heavy tails (the rows in `cargo xtask validate`
+    // record the coverage): this test pins the diagnosis, not a fix.
+    assert!(smooth_covered >= 0.9);
+    assert!(edge_covered <= 0.9 && call_covered <= 0.93);
+    let _ = f64::ZERO;
+}
