@@ -70,10 +70,32 @@ pub fn simpson_2d(
         let mut inner = |xv: f64| f(xv, yv);
         // The inner depth is capped: where a pdf evaluated in f32 flips on a support's edge,
         // the inner integrand is noise that no tolerance absorbs.
-        simpson(&mut inner, x.0, x.1, tol / width_y, max_depth.min(14))
+        // Started from FIRST_PIECES equal pieces: a 3-point start can step over a thin sliver of
+        // support (a light's vertex in a cell's corner) and never look again.
+        let width = (x.1 - x.0) / FIRST_PIECES as f64;
+        (0..FIRST_PIECES)
+            .map(|k| {
+                let a = x.0 + width * k as f64;
+                let b = if k + 1 == FIRST_PIECES {
+                    x.1
+                } else {
+                    a + width
+                };
+                simpson(
+                    &mut inner,
+                    a,
+                    b,
+                    tol / width_y / FIRST_PIECES as f64,
+                    max_depth.min(14),
+                )
+            })
+            .sum::<f64>()
     };
     globally_adaptive_simpson(&mut outer, y.0, y.1, tol, max_depth, OUTER_INTERVALS)
 }
+
+/// The equal pieces each of [`simpson_2d`]'s integrals starts from.
+const FIRST_PIECES: usize = 8;
 
 /// The most intervals [`simpson_2d`]'s outer integral is cut into.
 const OUTER_INTERVALS: usize = 4096;
@@ -133,18 +155,35 @@ fn globally_adaptive_simpson(
             },
         ]
     };
-    let (fa, fm, fb) = (f(a), f(0.5 * (a + b)), f(b));
-    let whole = Piece {
-        a,
-        b,
-        fa,
-        fm,
-        fb,
-        estimate: (b - a) / 6.0 * (fa + 4.0 * fm + fb),
-        error: f64::INFINITY,
-        depth: 0,
-    };
-    let mut pieces = vec![whole];
+    // FIRST_PIECES equal pieces, each split at least once (their error starts infinite), so
+    // that no part of [a, b] is judged from three points alone.
+    let width = (b - a) / FIRST_PIECES as f64;
+    let ends: Vec<f64> = (0..=FIRST_PIECES)
+        .map(|k| {
+            if k == FIRST_PIECES {
+                b
+            } else {
+                a + width * k as f64
+            }
+        })
+        .collect();
+    let values: Vec<f64> = ends.iter().map(|&x| f(x)).collect();
+    let mut pieces: Vec<Piece> = (0..FIRST_PIECES)
+        .map(|k| {
+            let (lo, hi) = (ends[k], ends[k + 1]);
+            let (fa, fb, fm) = (values[k], values[k + 1], f(0.5 * (lo + hi)));
+            Piece {
+                a: lo,
+                b: hi,
+                fa,
+                fm,
+                fb,
+                estimate: (hi - lo) / 6.0 * (fa + 4.0 * fm + fb),
+                error: f64::INFINITY,
+                depth: 0,
+            }
+        })
+        .collect();
     while pieces.len() < max_intervals {
         let total: f64 = pieces.iter().map(|p| p.error).sum();
         if total <= tol {
@@ -232,5 +271,19 @@ mod tests {
             30,
         );
         assert!((v - 1e-7).abs() <= 1e-9, "{v}");
+        // A patch of support between the points a 3-point start looks at (0, ½, 1 on each axis),
+        // like a light's vertex inside a cell: ∫∫ [0.3 < x < 0.38][0.6 < y < 0.68] = 0.0064.
+        let v = simpson_2d(
+            &mut |x: f64, y: f64| {
+                f64::from(u8::from(
+                    (0.3..0.38).contains(&x) && (0.6..0.68).contains(&y),
+                ))
+            },
+            (0.0, 1.0),
+            (0.0, 1.0),
+            1e-9,
+            30,
+        );
+        assert!((v - 0.0064).abs() <= 1e-7, "{v}");
     }
 }
