@@ -75,7 +75,8 @@ fn one_plus_eta<F: Float>(y: F, d: F) -> F {
     }
 }
 
-/// The solid angle of the axis-aligned rectangle [x₀, x₀ + wx] × [y₀, y₀ + wy] at height h,
+/// The solid angle of the axis-aligned rectangle [x₀, x₁] × [y₀, y₀ + wy] at height h, with
+/// wx = x₁ − x₀ (possibly rounded: it only scales the triple products, by its relative error),
 /// by whichever of two exact decompositions rounds less for this rectangle:
 /// - two triangles by Van Oosterom–Strackee, each triple product h·wx·wy exactly (the edges
 ///   are axis-aligned), so tiny and thin rectangles keep their relative precision; its
@@ -85,8 +86,8 @@ fn one_plus_eta<F: Float>(y: F, d: F) -> F {
 ///   Ω = Σ ± atan(xy/(h√(x² + y² + h²))), whose rounding is ε Σ |terms|, small exactly when
 ///   the rectangle is large and near the foot, where the first one is weak.
 #[inline]
-fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
-    let (x1, y1) = (x0 + wx, y0 + wy);
+fn rectangle_solid_angle<F: Float>(x0: F, y0: F, x1: F, wx: F, wy: F, h: F) -> F {
+    let y1 = y0 + wy;
     let v00 = F::Vec3::new(x0, y0, h);
     let v10 = F::Vec3::new(x1, y0, h);
     let v11 = F::Vec3::new(x1, y1, h);
@@ -147,7 +148,12 @@ fn rectangle_solid_angle<F: Float>(x0: F, y0: F, wx: F, wy: F, h: F) -> F {
 /// the factor of N² − (1 − η₀²) sin²Θ that vanishes at grazing angles is rewritten from the solid
 /// angle of the half-infinite strip beyond the sampled edge; 1 ± η come from forms without
 /// cancellation, and the coordinates are clamped to the rectangle against the last rounding.
-/// Coordinates are rescaled by the rectangle's extent, so nothing overflows or underflows. The
+/// Where |Θ| > π/2 (a rectangle across the foot covering most of the hemisphere, down to
+/// 10⁻³⁰ above the point in f32) N and sin Θ come from the angle β = π − |Θ| measured from
+/// the far edge, not from Θ ≈ ±π. Coordinates are rescaled by the rectangle's extent and
+/// lengths are taken through scaled coordinates, so nothing overflows or underflows; a
+/// Van Oosterom–Strackee denominator within its own rounding of 0 is never trusted for its
+/// sign. The
 /// positions inside the rectangle are then accurate to a few ε of direction, and the density stays
 /// exactly 1/Ω at 10⁻¹⁰ sr.
 ///
@@ -190,6 +196,9 @@ pub struct SphericalRectangle<F: Float> {
     eta1: F,
     kappa0: F,
     kappa1: F,
+    /// γ₀ = acos(−η₀) and 1 + η₀ = 2 sin²(γ₀/2), for Θ near ±π (see `sample`).
+    gamma0: F,
+    one_plus_eta0: F,
     /// The solid angles of the half-infinite strips (−∞, x₀] × [y₀, y₁] and [x₁, ∞) × [y₀, y₁].
     omega_left: F,
     omega_right: F,
@@ -269,7 +278,7 @@ impl<F: Float> SphericalRectangle<F> {
             wy / extent,
             h / extent,
         );
-        let solid_angle = rectangle_solid_angle(x0, y0, wx, wy, h);
+        let solid_angle = rectangle_solid_angle(x0, y0, x0 + wx, wx, wy, h);
         let density = F::ONE / solid_angle;
         if !(solid_angle > F::ZERO && density.is_finite()) {
             return Err(WarpError::ZeroSolidAngle {
@@ -297,6 +306,8 @@ impl<F: Float> SphericalRectangle<F> {
         let omega_left = strip(x0, -F::ONE);
         let omega_right = strip(x0 + wx, F::ONE);
         let delta_eta = eta_difference(y0, y1, wy, h);
+        let gamma0 = kappa0.atan2(-eta0);
+        let one_plus_eta0 = one_plus_eta(y0, h);
         // Θ₀ = atan(p₁) − atan(p₀), p_i = x₀y_i/(h r_i), r_i = √(x₀² + y_i² + h²), as one
         // atan2 of (p₁ − p₀, 1 + p₀p₁) scaled by h² r₀ r₁, with p₁ − p₀ from the stable
         // difference of y/r at d₀ = √(x₀² + h²).
@@ -317,6 +328,8 @@ impl<F: Float> SphericalRectangle<F> {
             eta1,
             kappa0,
             kappa1,
+            gamma0,
+            one_plus_eta0,
             omega_left,
             omega_right,
             theta0,
@@ -399,7 +412,6 @@ impl<F: Float> Sampler<F> for SphericalRectangle<F> {
         // Ω([x₁, ∞)) + (1 − u₀)Ω for Θ ≥ 0, Ω((−∞, x₀]) + u₀Ω for Θ < 0, sums of positive
         // terms. Which side is as random as u only for a rectangle straddling the foot of the
         // perpendicular, and is chosen by a blend of finite values.
-        let large = n + self.kappa0 * sin_theta.abs();
         let left = kernels::sign_bit_as_unit(theta);
         let phi = kernels::blend(
             left,
@@ -409,6 +421,25 @@ impl<F: Float> Sampler<F> for SphericalRectangle<F> {
         // Φ ∈ [0, π): Φ/(4π) ∈ [0, ¼).
         let (sin_half_phi, cos_half_phi) = kernels::sin_cos_turns(phi * F::INV_FOUR_PI);
         let small = F::TWO * sin_half_phi * (self.kappa1 * cos_half_phi + self.eta1 * sin_half_phi);
+        // Where |Θ| > π/2 (only a rectangle across the foot in y, y₀ < 0 < y₁, gets there),
+        // Θ = ±(π − β) with β = Φ + γ₀ + γ₁, γ₁ = acos η₁, γ₀ = acos(−η₀): then
+        // N = η₁ − η₀ cos Θ = cos γ₁ − cos γ₀ cos β
+        //   = 2 sin(ψ/2)·sin(ψ/2 + γ₁) + (1 + η₀) cos β, ψ = Φ + γ₀,
+        // and sin Θ = ±sin β, both without the cancellation of Θ₀ + u₀Ω ≈ ∓π and of
+        // Δη + η₀·2 sin²(Θ/2) ≈ 2 − 2 that make them useless for a rectangle just above the
+        // point. The case is chosen by a blend of finite values.
+        let psi = phi + self.gamma0;
+        let (sin_half_psi, cos_half_psi) = kernels::sin_cos_turns(psi * F::INV_FOUR_PI);
+        let sin_psi = F::TWO * sin_half_psi * cos_half_psi;
+        let cos_psi = F::ONE - F::TWO * sin_half_psi * sin_half_psi;
+        let sin_beta = sin_psi * self.eta1 + cos_psi * self.kappa1;
+        let cos_beta = cos_psi * self.eta1 - sin_psi * self.kappa1;
+        let n_far = F::TWO * sin_half_psi * (sin_half_psi * self.eta1 + cos_half_psi * self.kappa1)
+            + self.one_plus_eta0 * cos_beta;
+        let far = kernels::sign_bit_as_unit(F::FRAC_PI_2 - theta.abs());
+        let sin_theta = kernels::blend(far, kernels::blend(left, -sin_beta, sin_beta), sin_theta);
+        let n = kernels::blend(far, n_far, n);
+        let large = n + self.kappa0 * sin_theta.abs();
         // small·large is 0 only by underflow far out at grazing angles, where the clamp puts
         // x on the far edge (a NaN from 0/0 goes to x₀).
         let x = h * sin_theta / kernels::sqrt(small * large);
@@ -457,7 +488,9 @@ impl<F: Float> Sampler<F> for SphericalRectangle<F> {
         let (x1, y1) = (x0 + self.wx, y0 + self.wy);
         let x = x.max(x0).min(x1);
         let y = y.max(y0).min(y1);
-        let u0 = rectangle_solid_angle(x0, y0, x - x0, self.wy, h) * self.density;
+        // The sub-rectangle [x₀, x] by its corners, not x₀ + (x − x₀): near the foot of a
+        // rectangle just above the point x is tiny and x − x₀ rounds it away.
+        let u0 = rectangle_solid_angle(x0, y0, x, x - x0, self.wy, h) * self.density;
         let d = hypot(x, h);
         let u1 = eta_fraction(y0, y, y1, self.wy, d);
         [clamp_uniform(u0), clamp_uniform(u1)]

@@ -138,3 +138,45 @@ fn tiny_and_huge_triangles_keep_their_invariants() {
     // A cross product that overflows is still refused with the typed error.
     assert!(TriangleSurface::<f32>::new(Vec3::ZERO, Vec3::X * 1e20, Vec3::Y * 1e20).is_err());
 }
+
+#[test]
+fn rectangle_just_above_the_point_samples_and_inverts_accurately() {
+    // Θ₀ + u₀Ω ≈ −π and N = Δη + η₀·2 sin²(Θ/2) ≈ 2 − 2 cancelled: at height 1e-10 the f32
+    // sample at u₀ = 6.1e-5 was 4·10⁴ times too far from the foot, and x − x₀ in the inverse
+    // rounded x away (u₀ = 0.1 came back as 0.5, in f64 at height 1e-20 too). Measured now:
+    // f32 within 2e-6 of the f64 direction; f64 round trips within 1e-12 relative.
+    use mc_core::glam::DVec3;
+    for height in [1e-3f64, 1e-6, 1e-10, 1e-20, 1e-30] {
+        let r64 = SphericalRectangle::<f64>::new(
+            DVec3::new(-1e3, -1e3, height),
+            DVec3::new(2e3, 0.0, 0.0),
+            DVec3::new(0.0, 2e3, 0.0),
+        )
+        .expect("valid");
+        let r32 = near_hemisphere(height as f32);
+        for u0 in [6.1035156e-5f32, 1e-3, 0.1, 0.3, 0.5, 0.7, 0.999] {
+            for u1 in [1e-3f32, 0.25, 0.5, 0.9] {
+                let u = [f64::from(u0), f64::from(u1)];
+                let w64 = r64.sample(u);
+                let back = r64.invert(w64);
+                for k in 0..2 {
+                    assert!(
+                        (back[k] - u[k]).abs() <= 1e-12 * u[k].min(1.0 - u[k]),
+                        "f64 height {height:e}, u {u:?}: invert {back:?}"
+                    );
+                }
+                if height >= 1e-20 {
+                    // (Below, the f32 height 1e-30/1e3 is itself rounded differently.)
+                    let w32 = r32.sample([u0, u1]).as_dvec3();
+                    // Compared as directions to the hit points: x/z and y/z relative to r/z.
+                    let (p32, p64) = (w32 / w32.z, w64 / w64.z);
+                    let scale = p64.length();
+                    assert!(
+                        (p32 - p64).length() <= 2e-6 * scale,
+                        "f32 height {height:e}, u {u:?}: {w32:?} vs {w64:?}"
+                    );
+                }
+            }
+        }
+    }
+}
