@@ -35,8 +35,14 @@ const SLOPE_LIMIT: f64 = 27.0;
 /// fraction. All of it is evaluated in f64 (erf and erfc to ~10⁻¹⁵ relative) and rounded once
 /// for f32.
 ///
-/// Valid roughness: αx, αy ∈ [[`MIN_ALPHA`](crate::MIN_ALPHA),
-/// [`MAX_ALPHA`](crate::MAX_ALPHA)] = `[1e-8, 1e4]`.
+/// Valid roughness: αx, αy ∈ [[`MIN_ALPHA`](crate::MIN_ALPHA), [`Beckmann::max_alpha`]] =
+/// `[1e-8, 1e3]` in f64 and `[1e-8, 10]` in f32, narrower than GGX's `[1e-8, 1e4]`. The reason
+/// is the reflection's density: very rough Beckmann normals lie close to the horizon, and
+/// near backscatter (ωi ≈ −ωo) the half vector ωo + ωi recomputed from the rounded ωi loses
+/// its height above the horizon, where Beckmann's D vanishes like e^{−1/(α² m.z²)} (GGX's stays
+/// positive), so the density of [`MicrofacetReflection`] would give 0 for a sampled direction. Measured on
+/// the stress grid (`cargo xtask stress --only extreme`): f32 fails from α ≈ 100 and passes at
+/// 30, f64 fails at (10⁻⁸, 10⁴) and passes at 3·10³; the limits leave a factor 3 of margin.
 ///
 /// ```
 /// use mc_scatter::Beckmann;
@@ -60,11 +66,31 @@ impl<F: Float> Beckmann<F> {
     /// The anisotropic distribution with roughness `alpha_x` along x and `alpha_y` along y.
     ///
     /// # Errors
-    /// [`ScatterError::RoughnessOutOfRange`] for NaN or a value outside `[1e-8, 1e4]`.
+    /// [`ScatterError::RoughnessOutOfRange`] for NaN or a value outside
+    /// `[1e-8, Beckmann::<F>::max_alpha()]` (`[1e-8, 1e3]` in f64, `[1e-8, 10]` in f32).
     pub fn new(alpha_x: F, alpha_y: F) -> Result<Self, ScatterError> {
-        check_alpha("alpha_x", alpha_x)?;
-        check_alpha("alpha_y", alpha_y)?;
+        check_alpha("alpha_x", alpha_x, Self::max_alpha())?;
+        check_alpha("alpha_y", alpha_y, Self::max_alpha())?;
         Ok(Self { alpha_x, alpha_y })
+    }
+
+    /// The largest roughness accepted in `F`:
+    /// [`BECKMANN_MAX_ALPHA_F64`](crate::BECKMANN_MAX_ALPHA_F64) = 10³ in f64,
+    /// [`BECKMANN_MAX_ALPHA_F32`](crate::BECKMANN_MAX_ALPHA_F32) = 10 in f32.
+    ///
+    /// ```
+    /// use mc_scatter::Beckmann;
+    /// assert_eq!(Beckmann::<f64>::max_alpha(), 1e3);
+    /// assert_eq!(Beckmann::<f32>::max_alpha(), 10.0);
+    /// assert!(Beckmann::<f32>::isotropic(20.0).is_err() && Beckmann::<f64>::isotropic(20.0).is_ok());
+    /// ```
+    #[inline]
+    pub fn max_alpha() -> f64 {
+        if F::MANTISSA_DIGITS > 24 {
+            crate::BECKMANN_MAX_ALPHA_F64
+        } else {
+            crate::BECKMANN_MAX_ALPHA_F32
+        }
     }
 
     /// The isotropic distribution αx = αy = `alpha`.

@@ -64,15 +64,21 @@ pub(crate) fn check_incident<F: Float>(wo: F::Vec3) -> Result<(), ScatterError> 
     }
 }
 
-/// Checks one roughness against [`crate::MIN_ALPHA`], [`crate::MAX_ALPHA`] (compared in `F`, so
-/// the bounds rounded to `F` are accepted).
-pub(crate) fn check_alpha<F: Float>(axis: &'static str, alpha: F) -> Result<(), ScatterError> {
-    if alpha >= F::from_f64(crate::MIN_ALPHA) && alpha <= F::from_f64(crate::MAX_ALPHA) {
+/// Checks one roughness against [`crate::MIN_ALPHA`] and `max` (compared in `F`, so the bounds
+/// rounded to `F` are accepted).
+pub(crate) fn check_alpha<F: Float>(
+    axis: &'static str,
+    alpha: F,
+    max: f64,
+) -> Result<(), ScatterError> {
+    if alpha >= F::from_f64(crate::MIN_ALPHA) && alpha <= F::from_f64(max) {
         Ok(())
     } else {
         Err(ScatterError::RoughnessOutOfRange {
             axis,
             alpha: alpha.into_f64(),
+            min: crate::MIN_ALPHA,
+            max,
         })
     }
 }

@@ -2,19 +2,26 @@
 
 use core::fmt;
 
-use crate::{MAX_ALPHA, MAX_KAPPA, MIN_ALPHA, UNIT_LENGTH_TOLERANCE};
+use crate::{MAX_KAPPA, UNIT_LENGTH_TOLERANCE};
 
 /// What a caller can get wrong when building a lobe. Offending values are reported widened to
 /// f64 (exact for both precisions).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum ScatterError {
-    /// A microfacet roughness α was NaN or outside [`MIN_ALPHA`, `MAX_ALPHA`] = `[1e-8, 1e4]`.
+    /// A microfacet roughness α was NaN or outside the distribution's range in its precision:
+    /// [[`MIN_ALPHA`](crate::MIN_ALPHA), [`MAX_ALPHA`](crate::MAX_ALPHA)] = `[1e-8, 1e4]` for
+    /// GGX; for Beckmann up to [`BECKMANN_MAX_ALPHA_F64`](crate::BECKMANN_MAX_ALPHA_F64) = `1e3`
+    /// in f64 and [`BECKMANN_MAX_ALPHA_F32`](crate::BECKMANN_MAX_ALPHA_F32) = `10` in f32.
     RoughnessOutOfRange {
         /// Which parameter: `"alpha_x"` or `"alpha_y"`.
         axis: &'static str,
         /// The value given.
         alpha: f64,
+        /// The smallest value accepted.
+        min: f64,
+        /// The largest value accepted.
+        max: f64,
     },
     /// The incident direction of a visible-normal sampler was not a finite unit vector
     /// (|‖ω‖² − 1| ≤ [`UNIT_LENGTH_TOLERANCE`]) in the upper hemisphere z ≥ 0.
@@ -41,9 +48,14 @@ pub enum ScatterError {
 impl fmt::Display for ScatterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            Self::RoughnessOutOfRange { axis, alpha } => write!(
+            Self::RoughnessOutOfRange {
+                axis,
+                alpha,
+                min,
+                max,
+            } => write!(
                 f,
-                "microfacet roughness {axis} = {alpha} is not in [{MIN_ALPHA:e}, {MAX_ALPHA:e}]"
+                "microfacet roughness {axis} = {alpha} is not in [{min:e}, {max:e}]"
             ),
             Self::InvalidIncidentDirection { x, y, z } => write!(
                 f,

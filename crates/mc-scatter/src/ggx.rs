@@ -7,6 +7,11 @@ use crate::ScatterError;
 use crate::direction::{azimuth_uniform, check_alpha, check_incident, clamp_uniform};
 use crate::microfacet::{MicrofacetReflection, VisibleNormals};
 
+/// The smallest ωo·m, in units of `F`'s ε, that [`GgxVisibleNormals::sample`] returns: a
+/// normal rounded closer to the visibility boundary is pushed along ωo to 2× this (see the
+/// sampler's **Map**).
+const VISIBILITY_FLOOR: f64 = 8.0;
+
 /// The GGX / Trowbridge–Reitz distribution of microfacet normals, isotropic or anisotropic,
 /// in the local shading frame (+z the macro normal, roughness αx along x and αy along y).
 ///
@@ -52,8 +57,8 @@ impl<F: Float> Ggx<F> {
     /// # Errors
     /// [`ScatterError::RoughnessOutOfRange`] for NaN or a value outside `[1e-8, 1e4]`.
     pub fn new(alpha_x: F, alpha_y: F) -> Result<Self, ScatterError> {
-        check_alpha("alpha_x", alpha_x)?;
-        check_alpha("alpha_y", alpha_y)?;
+        check_alpha("alpha_x", alpha_x, crate::MAX_ALPHA)?;
+        check_alpha("alpha_y", alpha_y, crate::MAX_ALPHA)?;
         Ok(Self {
             alpha_x,
             alpha_y,
@@ -168,7 +173,10 @@ impl<F: Float> Ggx<F> {
 /// uniformly on the spherical cap c.z ∈ (−ωs.z, 1] with 1 − c.z = u₀(1 + ωs.z) and φ = 2πu₁;
 /// the half vector h = c + ωs (with h.z = (1 − u₀)(1 + ωs.z), exact in sign, so h.z > 0 for
 /// every u₀ < 1); unstretch m = (αx h.x, αy h.y, h.z)/|·|. sin θc = √(d(2 − d)) from d = 1 − c.z,
-/// never √(1 − z²).
+/// never √(1 − z²). **Visibility clamp**: as u₀ → 1 opposite ωs, h is short and its rounding can
+/// put m on or past the visibility boundary ωo·m = 0 (density 0); an m with ωo·m < 8ε is pushed
+/// along ωo to ωo·m ≈ 16ε, so every sample is strictly visible after rounding (this touches
+/// only u₀ within a few ε of 1, and moves m by no more than its rounding error there).
 ///
 /// **Density** D_ωo(m) = G1(ωo)·max(0, ωo·m)·D(m)/cos θo per unit **solid angle** of m,
 /// evaluated as 2·max(0, ωo·m)·D(m)/(z + √(z² + s)) (z = ωo.z, s = αx² ωo.x² + αy² ωo.y²), which
@@ -257,7 +265,22 @@ impl<F: Float> Sampler<F> for GgxVisibleNormals<F> {
         let mx = self.ggx.alpha_x * hx;
         let my = self.ggx.alpha_y * hy;
         let scale = F::ONE / kernels::sqrt(mx * mx + my * my + hz * hz);
-        F::Vec3::new(mx * scale, my * scale, hz * scale)
+        let m = F::Vec3::new(mx * scale, my * scale, hz * scale);
+        // The visibility clamp. In exact arithmetic ωo·m > 0 for every u₀ < 1, but as u₀ → 1
+        // at the azimuth opposite ωs the cap point c approaches −ωs, h = c + ωs is a
+        // difference of nearly equal vectors (|h| ~ √(1 − u₀)) and its rounding (absolute ε)
+        // turns m by up to ε/|h|: m lands on the wrong side of the visibility boundary
+        // ωo·m = 0 (pdf 0), or exactly on it (m = +z at cos θo = 0). Such an m is pushed
+        // along ωo to ωo·m ≈ 2·VISIBILITY_FLOOR·ε, well inside the visible set after rounding;
+        // the u it affects have 1 − u₀ of a few ε (probability of order ε), and the pushed m
+        // is within the rounding error of the exact one.
+        let floor = F::from_f64(VISIBILITY_FLOOR) * F::epsilon();
+        let cosine = self.wo.dot(m);
+        if cosine >= floor {
+            return m;
+        }
+        let pushed = m + self.wo * (floor + floor - cosine);
+        pushed * (F::ONE / kernels::sqrt(pushed.length_squared()))
     }
 
     #[inline]

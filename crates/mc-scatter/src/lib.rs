@@ -20,7 +20,8 @@
 //! The distributions themselves ([`Ggx`], [`Beckmann`]) give D(m), Smith's Λ(ω) and G1(ω);
 //! [`reflect`] mirrors a direction about a normal. Parameters are checked by `new(..)`, which
 //! returns a [`ScatterError`] naming the valid range and the offending value:
-//! roughness α ∈ [[`MIN_ALPHA`], [`MAX_ALPHA`]], asymmetry g ∈ (−1, 1), concentration
+//! roughness α ∈ [[`MIN_ALPHA`], [`MAX_ALPHA`]] (Beckmann: up to [`BECKMANN_MAX_ALPHA_F64`] in
+//! f64, [`BECKMANN_MAX_ALPHA_F32`] in f32), asymmetry g ∈ (−1, 1), concentration
 //! κ ∈ [0, [`MAX_KAPPA`]], incident directions unit (within [`UNIT_LENGTH_TOLERANCE`]) with z ≥ 0.
 //!
 //! Precision: no formula here subtracts nearly equal numbers. Directions are built from
@@ -80,8 +81,15 @@ pub use von_mises_fisher::VonMisesFisher;
 /// The smallest microfacet roughness α accepted, 10⁻⁸ (in f32 too: 1/(π α²) and the
 /// intermediate (m.x/α)² stay finite).
 pub const MIN_ALPHA: f64 = 1e-8;
-/// The largest microfacet roughness α accepted, 10⁴.
+/// The largest GGX roughness α accepted, 10⁴ (Beckmann's is smaller:
+/// [`BECKMANN_MAX_ALPHA_F64`], [`BECKMANN_MAX_ALPHA_F32`]).
 pub const MAX_ALPHA: f64 = 1e4;
+/// The largest Beckmann roughness α accepted in f64, 10³: beyond it the reflection's density
+/// recomputed from a rounded direction near backscatter can underflow to 0 (see [`Beckmann`]).
+pub const BECKMANN_MAX_ALPHA_F64: f64 = 1e3;
+/// The largest Beckmann roughness α accepted in f32, 10, for the same reason as
+/// [`BECKMANN_MAX_ALPHA_F64`] at f32's ε.
+pub const BECKMANN_MAX_ALPHA_F32: f64 = 10.0;
 /// The largest von Mises–Fisher concentration κ accepted, 10¹⁰ (in f32 the sampled
 /// 1 − cos θ, down to 10⁻¹⁰·ln 2, and x² + y² stay normal).
 pub const MAX_KAPPA: f64 = 1e10;

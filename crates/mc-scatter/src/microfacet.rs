@@ -5,6 +5,11 @@ use mc_core::{Float, Sampler, Vector3};
 
 use crate::direction::clamp_uniform;
 
+/// How far below the horizon, in units of `F`'s ε, the half vector ωo + ωi of a reflected
+/// direction may fall and still be read as just above it: the rounding of ωi = 2(ωo·m)m − ωo
+/// moves ωi.z by at most about 5ε.
+const HORIZON_TOLERANCE: f64 = 8.0;
+
 /// A sampler of the normals visible from one incident direction ωo, with
 /// density D_ωo(m) = G1(ωo)·max(0, ωo·m)·D(m)/cos θo per unit solid angle of m.
 ///
@@ -40,7 +45,10 @@ pub fn reflect<F: Float, V: Vector3<F>>(wo: V, m: V) -> V {
 /// angle** of ωi on the whole sphere; computed as (G1(ωo)/cos θo)·D(m)/4, which needs no
 /// division by ωo·m and stays finite at grazing incidence. Directions below the surface
 /// (ωi.z < 0) are part of the distribution: a BSDF is 0 there, so callers skip those samples,
-/// but they count in the density, which integrates to 1 over the sphere.
+/// but they count in the density, which integrates to 1 over the sphere. A half vector at or
+/// below the horizon by at most 8ε (the rounding of a sampled ωi near backscatter or of a
+/// nearly horizontal m) is read as just above it, where GGX's D is positive.
+/// `sample_with_pdf` returns exactly `pdf(sample(u))`.
 ///
 /// **Inverse**: the visible-normal inverse of the half vector (ωo + ωi)/|ωo + ωi|. The one
 /// direction with no half vector, ωi = −ωo (the limit u₀ → 1 of the cap, never sampled), maps to
@@ -91,6 +99,15 @@ impl<F: Float, V: VisibleNormals<F>> Sampler<F> for MicrofacetReflection<V> {
 
     fn pdf(&self, wi: F::Vec3) -> F {
         let h = self.normals.incident() + wi;
+        let mut h = h;
+        // A sampled ωi is rounded by a few ε, so a half vector that is truly just above the
+        // horizon (a nearly horizontal m, or ωi ≈ −ωo) can come out at or slightly below it:
+        // within HORIZON_TOLERANCE·ε it is read as just above it (D's horizon limit, positive
+        // for GGX), not as outside the support.
+        let tolerance = F::from_f64(HORIZON_TOLERANCE) * F::epsilon();
+        if !(h.z() > F::ZERO) && h.z() >= -tolerance {
+            h = F::Vec3::new(h.x(), h.y(), F::min_positive_value());
+        }
         let length_squared = h.length_squared();
         if !(length_squared > F::ZERO) {
             return F::ZERO;
@@ -110,11 +127,13 @@ impl<F: Float, V: VisibleNormals<F>> Sampler<F> for MicrofacetReflection<V> {
         [clamp_uniform(u[0]), clamp_uniform(u[1])]
     }
 
+    /// `(sample(u), pdf(sample(u)))`: the density is recomputed from the rounded ωi through
+    /// its half vector, exactly as [`Sampler::pdf`] does, so the two agree bit for bit
+    /// (the density of the unrounded normal can differ from it by ε/|ωo + ωi| relative
+    /// near backscatter, where the half vector is short).
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
-        let m = self.normals.sample(u);
-        let wi = reflect(self.normals.incident(), m);
-        let pdf = F::from_f64(0.25) * self.normals.visible_scale() * self.normals.distribution(m);
-        (wi, pdf)
+        let wi = self.sample(u);
+        (wi, self.pdf(wi))
     }
 }

@@ -240,7 +240,8 @@ fn round_trips_f64() {
 }
 
 fn extremes<F: Float>() {
-    let alphas = [1e-8, 1e-4, 1.0, 1e4];
+    // The roughest accepted is the precision's maximum (10³ in f64, 10 in f32).
+    let alphas = [1e-8, 1e-4, 1.0, Beckmann::<F>::max_alpha()];
     let cosines = [1.0, 0.5, 1e-4, 1e-8, 0.0];
     for &ax in &alphas {
         for &ay in &alphas {
