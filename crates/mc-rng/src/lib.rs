@@ -36,7 +36,7 @@ mod mix;
 mod pcg;
 
 pub use lanes::{Pcg32Lanes, Pcg32x4};
-pub use mix::mix64;
-pub use pcg::Pcg32;
 /// The traits this crate implements, re-exported so that depending on it alone is enough.
 pub use mc_core::{Float, UniformSource};
+pub use mix::mix64;
+pub use pcg::Pcg32;
