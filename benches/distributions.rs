@@ -305,7 +305,7 @@ fn distributions_for<F: Float>(group: &mut BenchmarkGroup<'_, WallTime>) {
                 let mut sum = F::ZERO;
                 for _ in 0..TABLE_DRAWS {
                     let theta = rng.uniform::<F>() * top;
-                    let p = conditional.at([theta]).sample(rng.uniform_2d::<F>());
+                    let p = Sampler::sample(&conditional.at([theta]), rng.uniform_2d::<F>());
                     sum += p.x() + p.y();
                 }
                 black_box(sum)
