@@ -40,7 +40,7 @@ fn incident<F: Float>() -> Vec<(String, F::Vec3)> {
 }
 
 /// The roughness pairs (α_x, α_y): the brief's 10⁻⁴ and 1, anisotropic both ways, the ends of
-/// the accepted range and beyond it.
+/// the accepted ranges (GGX's and Beckmann's per precision) and beyond them.
 fn roughness() -> Vec<(f64, f64)> {
     vec![
         (1e-4, 1e-4),
@@ -51,6 +51,17 @@ fn roughness() -> Vec<(f64, f64)> {
         (mc_scatter::MIN_ALPHA, mc_scatter::MIN_ALPHA),
         (mc_scatter::MAX_ALPHA, mc_scatter::MAX_ALPHA),
         (mc_scatter::MIN_ALPHA, mc_scatter::MAX_ALPHA),
+        // The top of Beckmann's narrower accepted ranges (in range for GGX too).
+        (
+            mc_scatter::BECKMANN_MAX_ALPHA_F32,
+            mc_scatter::BECKMANN_MAX_ALPHA_F32,
+        ),
+        (mc_scatter::MIN_ALPHA, mc_scatter::BECKMANN_MAX_ALPHA_F32),
+        (
+            mc_scatter::BECKMANN_MAX_ALPHA_F64,
+            mc_scatter::BECKMANN_MAX_ALPHA_F64,
+        ),
+        (mc_scatter::MIN_ALPHA, mc_scatter::BECKMANN_MAX_ALPHA_F64),
         (0.0, 0.5),
         (1e5, 1.0),
         (-1.0, 1.0),
