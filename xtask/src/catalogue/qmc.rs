@@ -162,7 +162,7 @@ pub fn no_cases<F: CliFloat>(_: Sizes) -> Vec<Case<F>> {
 
 /// Randomized QMC: over many seeds, one point of a scrambled set is uniform. Each "sample" is
 /// a fresh seed (72 random bits from three uniforms); one row tests coordinate `min(dims−1, 3)`
-/// of point 5 by KS, the other coordinates (0, 1) of point 3 by χ² on [0,1]². Sets whose point
+/// of point 5 by KS, the other coordinates (0, 1) of point 3 by χ² on `[0, 1]²`. Sets whose point
 /// i sits in stratum i (stratified, Latin hypercube) draw the index at random from the seed
 /// (`points` of them), which makes it uniform.
 fn randomized_rows<F: CliFloat>(
