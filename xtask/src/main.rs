@@ -2,8 +2,9 @@
 //!
 //! - `cargo xtask validate [--quick] [--seed S] [--filter NAME] [--samples N]`: the statistical
 //!   validation of every sampler in f32 and f64 (the harness is the `mc-validate` crate, the
-//!   samplers are listed once in [`catalogue`]). Exit code 1 on any failed row, with `<slug>.csv` and `<slug>.svg` per failure under `target/validate/` (or
-//!   `--out DIR`); `--include-broken` adds a deliberately broken sampler, for the tests.
+//!   samplers are listed once in [`catalogue`]). Exit code 1 on any failed row, with
+//!   `<slug>.csv` and `<slug>.svg` per failure under `target/validate/` (or `--out DIR`);
+//!   `--include-broken` adds a deliberately broken sampler, for the tests.
 //!   Sample counts (`--quick` / full): KS 2·10⁵ / 2·10⁶; χ² 10⁶ / 10⁷; the 1/1.01 cosine
 //!   mutant 4·10⁶ / 10⁷; second-level 100 seeds × 10⁴ / 500 × 5·10⁴; randomized QMC 2·10⁴ /
 //!   2·10⁵ seeds. `--samples N` overrides the KS and χ² counts.
