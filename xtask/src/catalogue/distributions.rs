@@ -2,12 +2,13 @@
 
 use crate::registry::{Built, CliFloat, Params, continuous, count, list, scalar};
 use crate::suite::{Sizes, case, own_cdf};
+use mc_core::{Sampler, Vector2};
 use mc_inversion::{
-    Bilinear, IrregularPiecewiseLinear1D, LogNormal, Logistic, Normal, PiecewiseBilinear2D,
-    TrimmedLogistic,
+    Bilinear, ConditionalBilinear2D, IrregularPiecewiseLinear1D, LogNormal, Logistic, Normal,
+    PiecewiseBilinear2D, TrimmedLogistic, WeightedReservoir,
 };
 use mc_validate::Domain;
-use mc_validate::erased::DynSampler;
+use mc_validate::erased::{DynSampler, Point};
 use mc_validate::suite::{Case, Check};
 use statrs::distribution::ContinuousCDF;
 use std::sync::Arc;
@@ -204,6 +205,109 @@ pub fn piecewise_bilinear_2d_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
     c.checks.push((
         Check::Grid(Domain::rectangle((0.0, 1.0), (0.0, 1.0), 12, 8)),
         s.chi2,
+    ));
+    vec![c]
+}
+
+/// A conditional table with one parameter: slices at θ = 0, 1, 2 of a 3 × 3-node table each,
+/// sampled at `--theta` (between slices, the blend Mitsuba's `Marginal2D<1>` uses).
+pub fn conditional_bilinear_2d<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let values = list::<F>(p, "values")?;
+    let theta = scalar::<F>(p, "theta")?;
+    let parameters: Vec<F> = (0..values.len() / 9)
+        .map(|i| F::from_f64(i as f64))
+        .collect();
+    let table = ConditionalBilinear2D::<F, 1>::new(
+        &values,
+        3,
+        3,
+        [F::ZERO; 2],
+        [F::ONE; 2],
+        [&parameters[..]],
+    )
+    .map_err(|e| format!("conditional-bilinear-2d: {e}"))?;
+    let table = Arc::new(table);
+    let for_pdf = table.clone();
+    Ok(Built::of(DynSampler::new(
+        2,
+        move |u: &[F]| {
+            let p = Sampler::sample(&table.at([theta]), [u[0], u[1]]);
+            Point::Planar(p.x(), p.y())
+        },
+        move |x| match x {
+            Point::Planar(a, b) => Sampler::pdf(&for_pdf.at([theta]), F::Vec2::new(a, b)),
+            _ => F::ZERO,
+        },
+    )))
+}
+
+pub fn conditional_bilinear_2d_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    // Three slices of 3 × 3 nodes, one with a zero corner; θ on a slice and between two.
+    let values = "1,2,3,0,1,2,4,1,0.5,\
+                  0,1,0,2,5,2,0,1,0,\
+                  3,3,3,3,3,3,3,3,3";
+    ["1", "0.3", "1.75"]
+        .iter()
+        .map(|&theta| {
+            let (mut c, _) = case::<F>(
+                "conditional-bilinear-2d",
+                &[("values", values), ("theta", theta)],
+            );
+            c.checks.push((
+                Check::Grid(Domain::rectangle((0.0, 1.0), (0.0, 1.0), 8, 8)),
+                s.chi2,
+            ));
+            c
+        })
+        .collect()
+}
+
+/// Streaming selection over `--weights`: one canonical uniform per item offered, the selected
+/// item's index as the sample, its probability wᵢ/Σw as the pmf.
+pub fn weighted_reservoir<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let weights = list::<F>(p, "weights")?;
+    let total: f64 = weights.iter().map(|w| w.into_f64()).sum();
+    if !(total > 0.0 && total.is_finite()) {
+        return Err(format!(
+            "weighted-reservoir: the weights sum to {total}: it must be finite and > 0"
+        ));
+    }
+    let pmf: Vec<f64> = weights.iter().map(|w| w.into_f64() / total).collect();
+    let for_pdf = pmf.clone();
+    let count = weights.len();
+    Ok(Built {
+        sampler: DynSampler::new(
+            count,
+            move |u: &[F]| {
+                let mut reservoir = WeightedReservoir::<usize, F>::new();
+                for (i, (&w, &u)) in weights.iter().zip(u).enumerate() {
+                    if reservoir.add(i, w, u).is_err() {
+                        return Point::Index(usize::MAX);
+                    }
+                }
+                Point::Index(reservoir.selected().copied().unwrap_or(usize::MAX))
+            },
+            move |x| match x {
+                Point::Index(i) if i < for_pdf.len() => F::from_f64(for_pdf[i]),
+                _ => F::ZERO,
+            },
+        ),
+        cdf: None,
+        pmf: Some(pmf),
+        points: None,
+    })
+}
+
+pub fn weighted_reservoir_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let weights = [3.0, 0.0, 1.0, 0.25, 5.0, 2.0];
+    let total: f64 = weights.iter().sum();
+    let (mut c, _) = case::<F>("weighted-reservoir", &[("weights", "3,0,1,0.25,5,2")]);
+    c.checks.push((
+        Check::Indices {
+            label: "weights".into(),
+            probabilities: weights.iter().map(|w| w / total).collect(),
+        },
+        s.chi2 / 10,
     ));
     vec![c]
 }

@@ -223,6 +223,18 @@ pub const ENTRIES: &[Entry] = &[
         distributions::piecewise_bilinear_2d_cases
     ),
     entry!(
+        "conditional-bilinear-2d",
+        [required("values", " 9 per slice"), required("theta", " T")],
+        distributions::conditional_bilinear_2d,
+        distributions::conditional_bilinear_2d_cases
+    ),
+    entry!(
+        "weighted-reservoir",
+        [required("weights", " w1,w2,...")],
+        distributions::weighted_reservoir,
+        distributions::weighted_reservoir_cases
+    ),
+    entry!(
         "ggx",
         [
             required("alpha-x", " A"),
