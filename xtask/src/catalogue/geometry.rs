@@ -13,7 +13,7 @@ use mc_validate::erased::{DynSampler, Point};
 use mc_validate::suite::{Case, Check};
 
 /// A vector parameter `x,y,z`.
-fn vector<F: CliFloat>(p: &Params, name: &str) -> Result<F::Vec3, String> {
+pub(super) fn vector<F: CliFloat>(p: &Params, name: &str) -> Result<F::Vec3, String> {
     match list::<F>(p, name)?.as_slice() {
         &[x, y, z] => Ok(F::Vec3::new(x, y, z)),
         other => Err(format!(

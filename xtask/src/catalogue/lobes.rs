@@ -2,7 +2,7 @@
 //! Mises–Fisher: builders and χ² cases on the sphere.
 
 use crate::catalogue::hemisphere::sharp_lobe_domain;
-use crate::registry::{Built, CliFloat, Params, list, scalar, scalar_or};
+use crate::registry::{Built, CliFloat, Params, scalar, scalar_or};
 use crate::suite::{Sizes, case};
 use mc_core::{Sampler, Vector3};
 use mc_scatter::{Beckmann, Ggx, HenyeyGreenstein, VonMisesFisher};
@@ -15,13 +15,8 @@ fn incident<F: CliFloat>(p: &Params) -> Result<F::Vec3, String> {
     if !p.contains_key("wo") {
         return Ok(F::Vec3::new(F::ZERO, F::ZERO, F::ONE));
     }
-    match list::<F>(p, "wo")?.as_slice() {
-        &[x, y, z] => {
-            let v = F::Vec3::new(x, y, z);
-            Ok(v * (F::ONE / v.length()))
-        }
-        other => Err(format!("--wo: {} components, not 3 (x,y,z)", other.len())),
-    }
+    let v = crate::catalogue::geometry::vector::<F>(p, "wo")?;
+    Ok(v * (F::ONE / v.length()))
 }
 
 fn roughness<F: CliFloat>(p: &Params) -> Result<(F, F), String> {
