@@ -92,6 +92,29 @@ pub(super) fn direction_fault<F: Float, S: Sampler<F, Uniform = [F; 2], Point = 
     None
 }
 
+/// The first broken invariant of a light sampled uniformly in solid angle (a spherical triangle
+/// or rectangle): a finite positive solid angle with a finite density, then
+/// [`direction_fault`] with the light's own `contains` and pdf agreement within 16ε.
+fn spherical_light_fault<F: Float, S: Sampler<F, Uniform = [F; 2], Point = F::Vec3>>(
+    light: &S,
+    solid_angle: F,
+    density: F,
+    contains: impl Fn(F::Vec3) -> bool,
+    axis: &[F],
+) -> Option<String> {
+    if !(solid_angle.is_finite() && solid_angle > F::ZERO && density.is_finite()) {
+        return Some(format!("solid angle {solid_angle:e}, density {density:e}"));
+    }
+    direction_fault(
+        light,
+        axis,
+        contains,
+        |_| false,
+        PdfAgreement::Within(16.0),
+        &mut 0.0,
+    )
+}
+
 fn v<F: Float>(x: f64, y: f64, z: f64) -> F::Vec3 {
     F::Vec3::new(F::from_f64(x), F::from_f64(y), F::from_f64(z))
 }
@@ -186,20 +209,7 @@ pub(super) fn lights<F: Float>(report: &mut Report) {
                     v::<F>(c[0], c[1], c[2]),
                 )
             },
-            |t| {
-                let omega = t.solid_angle();
-                if !(omega.is_finite() && omega > F::ZERO && t.density().is_finite()) {
-                    return Some(format!("solid angle {omega:e}, density {:e}", t.density()));
-                }
-                direction_fault(
-                    t,
-                    &axis,
-                    |w| t.contains(w),
-                    never,
-                    PdfAgreement::Within(16.0),
-                    &mut 0.0,
-                )
-            },
+            |t| spherical_light_fault(t, t.solid_angle(), t.density(), |w| t.contains(w), &axis),
         );
     }
     for bad in [F::nan(), F::infinity()] {
@@ -301,20 +311,7 @@ pub(super) fn lights<F: Float>(report: &mut Report) {
                     v::<F>(y[0], y[1], y[2]),
                 )
             },
-            |r| {
-                let omega = r.solid_angle();
-                if !(omega.is_finite() && omega > F::ZERO && r.density().is_finite()) {
-                    return Some(format!("solid angle {omega:e}, density {:e}", r.density()));
-                }
-                direction_fault(
-                    r,
-                    &axis,
-                    |w| r.contains(w),
-                    never,
-                    PdfAgreement::Within(16.0),
-                    &mut 0.0,
-                )
-            },
+            |r| spherical_light_fault(r, r.solid_angle(), r.density(), |w| r.contains(w), &axis),
         );
     }
     family.finish(report);
