@@ -14,8 +14,8 @@ use montecarlo::core::ulp::{ulp_distance, ulps_from_reference, within_ulps};
 use montecarlo::estimate::{Accumulator, balance_heuristic, jitter, power_heuristic};
 use montecarlo::hemisphere::{CosineHemisphere, UniformCone, UniformHemisphere, UniformSphere};
 use montecarlo::inversion::{
-    AliasTable, ContinuousSampler, DiscreteSampler, Exponential, InversionError, Linear,
-    PiecewiseConstant1D, PiecewiseConstant2D, PiecewiseLinear1D, Tent, TruncatedExponential,
+    AliasTable, DiscreteSampler, Exponential, InversionError, Linear, PiecewiseConstant1D,
+    PiecewiseConstant2D, PiecewiseLinear1D,
 };
 use montecarlo::rng::Pcg32;
 
@@ -658,55 +658,12 @@ fn non_finite_samples_are_counted_and_reported() {
 
 // ---------------------------------------------------------------------------------------------
 
-fn continuous_samplers<F: Float>() -> Vec<(&'static str, Box<dyn ContinuousSampler<F>>)> {
-    let f = |x: f64| F::from_f64(x);
-    vec![
-        (
-            "Exponential(2)",
-            Box::new(Exponential::new(f(2.0)).unwrap()),
-        ),
-        (
-            "TruncatedExponential(1, 2)",
-            Box::new(TruncatedExponential::new(f(1.0), f(2.0)).unwrap()),
-        ),
-        (
-            "Linear(0, 1)",
-            Box::new(Linear::new(f(0.0), f(1.0)).unwrap()),
-        ),
-        ("Tent(1)", Box::new(Tent::new(f(1.0)).unwrap())),
-        (
-            "PiecewiseConstant1D",
-            Box::new(PiecewiseConstant1D::new(&[f(1.0), f(0.0), f(2.0)], f(-1.0), f(2.0)).unwrap()),
-        ),
-        (
-            "PiecewiseLinear1D",
-            Box::new(
-                PiecewiseLinear1D::new(&[f(0.0), f(1.0), f(0.0), f(3.0)], f(0.0), f(3.0)).unwrap(),
-            ),
-        ),
-    ]
-}
-
-fn inverses_are_never_nan<F: Float>() {
+fn nan_errors_fail_every_check<F: Float>() {
     // Tests written `err > tol` let NaN pass; pbrt's smoothstep inverse always returned NaN.
-    let mut us: Vec<F> = edge_uniforms::<F>(256);
-    us.extend((0..1024).map(|k| F::from_f64(f64::from(k) / 1024.0)));
-    for (name, s) in continuous_samplers::<F>() {
-        for &u in &us {
-            let x = s.sample(u);
-            let back = s.invert(x);
-            let err = (back.into_f64() - u.into_f64()).abs();
-            // Written so that NaN fails: `err <= tol`, never `!(err > tol)`.
-            let spacing = (x.abs().next_up() - x.abs()).into_f64();
-            let tol = 4.0 * (F::epsilon().into_f64() + s.pdf(x).into_f64() * spacing);
-            assert!(
-                err <= tol,
-                "[{}] {name}: invert(sample({u:e})) = {back:e}",
-                F::NAME
-            );
-        }
-    }
-    // The helpers the crates' tests use fail on NaN.
+    // The samplers' half (invert(sample(u)) within 4·(ε + p·ulp) at the edge uniforms and a
+    // grid, for every continuous sampler) runs on the catalogue's list of them:
+    // `inverses_are_never_nan` in `xtask/src/catalogue/continuous_checks.rs`. Here: the
+    // helpers the crates' tests use fail on NaN.
     assert!(!within_ulps(F::nan(), F::nan(), u64::MAX - 1));
     assert_eq!(ulp_distance(F::nan(), F::ONE), u64::MAX);
     assert_eq!(ulps_from_reference(F::ONE, f64::NAN), u64::MAX);
@@ -718,13 +675,13 @@ fn inverses_are_never_nan<F: Float>() {
 }
 
 #[test]
-fn inverses_are_never_nan_f32() {
-    inverses_are_never_nan::<f32>();
+fn nan_errors_fail_every_check_f32() {
+    nan_errors_fail_every_check::<f32>();
 }
 
 #[test]
-fn inverses_are_never_nan_f64() {
-    inverses_are_never_nan::<f64>();
+fn nan_errors_fail_every_check_f64() {
+    nan_errors_fail_every_check::<f64>();
 }
 
 // --- defects found by the stress suite and the fuzzers ----------------------------------------

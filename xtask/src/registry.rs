@@ -79,7 +79,13 @@ pub struct Built<F> {
     pub pmf: Option<Vec<f64>>,
     /// For QMC point sets (which take no uniforms): point `index`, seeded by `--seed`.
     pub points: Option<PointsFn<F>>,
+    /// For 1D samplers: the typed sampler itself, for the checks and sweeps that need its
+    /// support, cdf and inverse (the crate-level checks of `catalogue`'s tests, `stress`).
+    pub continuous: Option<SharedContinuous<F>>,
 }
+
+/// A typed 1D sampler shared between threads.
+pub type SharedContinuous<F> = Arc<dyn ContinuousSampler<F> + Send + Sync>;
 
 impl<F> Built<F> {
     /// A sampler with nothing else (no cdf, pmf or points).
@@ -89,6 +95,7 @@ impl<F> Built<F> {
             cdf: None,
             pmf: None,
             points: None,
+            continuous: None,
         }
     }
 }
@@ -144,10 +151,11 @@ pub fn continuous<F: CliFloat, S: ContinuousSampler<F> + Send + Sync + Clone + '
 ) -> Built<F> {
     let c = s.clone();
     Built {
-        sampler: DynSampler::scalar(s),
+        sampler: DynSampler::scalar(s.clone()),
         cdf: Some(Arc::new(move |x| c.cdf(x).into_f64())),
         pmf: None,
         points: None,
+        continuous: Some(Arc::new(s)),
     }
 }
 

@@ -103,8 +103,8 @@ fn irregular_cases<F: Float>() -> Vec<Case<F>> {
     tables
         .iter()
         .map(|&(name, positions, values)| Case {
-            name,
-            sampler: Box::new(
+            name: name.to_string(),
+            sampler: std::sync::Arc::new(
                 IrregularPiecewiseLinear1D::<F>::new(&fs(positions), &fs(values)).unwrap(),
             ),
             roundtrip_eps: 4.0,

@@ -1,126 +1,18 @@
-//! Invariants of every continuous sampler, in f32 and f64: edge inputs, a dense grid of `u`,
-//! monotonicity, pdf consistency, round trips, normalization; and proptest properties.
+//! Per-sampler tests of the analytic and tabulated 1D samplers, in f32 and f64: known answers,
+//! the truncated exponential's limit at rate 0, proptest properties, and the regressions.
+//!
+//! The invariants every continuous sampler must keep (edge inputs, a dense grid of `u`,
+//! monotonicity, pdf consistency, round trips, normalization, the cdf as the integral of the
+//! pdf) run on the catalogue's one list of them: `xtask/src/catalogue/continuous_checks.rs`
+//! (part of `cargo test --workspace`), with this folder's `common` checks.
 
 mod common;
 
-use common::{check_point, continuous_cases, integrate_pdf, uniform_grid};
 use mc_core::{Float, Sampler};
 use mc_inversion::{
     ContinuousSampler, Exponential, Linear, PiecewiseLinear1D, Tent, TruncatedExponential,
 };
 use proptest::prelude::*;
-
-fn grid_invariants<F: Float>() {
-    let us = uniform_grid::<F>();
-    for case in continuous_cases::<F>() {
-        let mut previous = F::neg_infinity();
-        for &u in &us {
-            check_point(&case, u);
-            let x = case.sampler.sample(u);
-            assert!(
-                x >= previous,
-                "{} [{}]: not monotone at u = {u:e}: {x:e} < {previous:e}",
-                case.name,
-                F::NAME
-            );
-            previous = x;
-        }
-    }
-}
-
-#[test]
-fn grid_invariants_f32() {
-    grid_invariants::<f32>();
-}
-
-#[test]
-fn grid_invariants_f64() {
-    grid_invariants::<f64>();
-}
-
-fn pdf_integrates_to_one<F: Float>() {
-    // The midpoint rule is O(h) across the tables' jumps.
-    let tolerance = if F::MANTISSA_DIGITS == 24 { 2e-4 } else { 1e-4 };
-    for case in continuous_cases::<F>() {
-        let s = case.sampler.as_ref();
-        let (lo, _) = s.support();
-        // 60 means past the start covers all but e⁻⁶⁰ of an exponential.
-        let mean = s.invert(F::ZERO); // 0: placeholder to exercise invert at the edge
-        assert!(mean == F::ZERO || mean.is_finite());
-        let upper = lo.into_f64() + 60.0 / s.pdf(lo).into_f64();
-        let integral = integrate_pdf(s, upper);
-        assert!(
-            (integral - 1.0).abs() <= tolerance,
-            "{} [{}]: ∫pdf = {integral}",
-            case.name,
-            F::NAME
-        );
-        // The cdf agrees with the integral of the pdf at the middle of the support.
-    }
-}
-
-#[test]
-fn pdf_integrates_to_one_f32() {
-    pdf_integrates_to_one::<f32>();
-}
-
-#[test]
-fn pdf_integrates_to_one_f64() {
-    pdf_integrates_to_one::<f64>();
-}
-
-fn cdf_is_integral_of_pdf<F: Float>() {
-    for case in continuous_cases::<F>() {
-        let s = case.sampler.as_ref();
-        let (lo, hi) = s.support();
-        let hi = if hi.is_finite() {
-            hi
-        } else {
-            s.sample(F::from_f64(0.9))
-        };
-        let (lo64, hi64) = (lo.into_f64(), hi.into_f64());
-        let n = 20_000;
-        let h = (hi64 - lo64) / n as f64;
-        let mut integral = 0.0;
-        for k in 0..n {
-            integral += s.pdf(F::from_f64(lo64 + (k as f64 + 0.5) * h)).into_f64() * h;
-            if k % 997 == 0 {
-                let x = F::from_f64(lo64 + (k as f64 + 1.0) * h);
-                let c = s.cdf(x).into_f64();
-                let tolerance = if F::MANTISSA_DIGITS == 24 { 1e-3 } else { 2e-4 };
-                assert!(
-                    (c - integral).abs() <= tolerance,
-                    "{} [{}]: cdf({x:e}) = {c} vs ∫pdf = {integral}",
-                    case.name,
-                    F::NAME
-                );
-            }
-        }
-        assert_eq!(s.cdf(lo), F::ZERO, "{}", case.name);
-        assert_eq!(s.cdf(F::infinity()), F::ONE, "{}", case.name);
-        assert_eq!(s.cdf(F::neg_infinity()), F::ZERO, "{}", case.name);
-        assert!(s.cdf(F::nan()).is_nan(), "{}", case.name);
-        assert_eq!(s.pdf(F::nan()), F::ZERO, "{}", case.name);
-        assert_eq!(s.pdf(lo - F::ONE), F::ZERO, "{}", case.name);
-        assert_eq!(
-            s.invert(F::infinity()),
-            F::ONE_MINUS_EPSILON,
-            "{}",
-            case.name
-        );
-        assert_eq!(s.invert(F::neg_infinity()), F::ZERO, "{}", case.name);
-    }
-}
-
-#[test]
-fn cdf_is_integral_of_pdf_f32() {
-    cdf_is_integral_of_pdf::<f32>();
-}
-
-#[test]
-fn cdf_is_integral_of_pdf_f64() {
-    cdf_is_integral_of_pdf::<f64>();
-}
 
 fn known_answers<F: Float>() {
     let close = |a: F, b: f64, tol: f64| (a.into_f64() - b).abs() <= tol;
@@ -320,6 +212,9 @@ fn increasing_linear_densities_are_monotone_between_adjacent_f64_inputs() {
         let mut previous = sampler.sample(u);
         for _ in 0..2000 {
             u *= 1.9;
+            if u >= 1.0 {
+                break; // the uniform's range ends here (u ≥ 1 is outside [0, 1))
+            }
             let x = sampler.sample(u);
             assert!(previous <= x && x.is_finite(), "u = {u:e}");
             previous = x;
@@ -360,7 +255,15 @@ fn tables_far_from_zero_invert_to_the_last_ulp() {
 /// A uniform outside [0, 1) (u = 1, as pbrt-v4's and Mitsuba 3's tests feed on purpose, u < 0,
 /// NaN) still reaches an outcome of positive probability: [0, 1, 0] at u = 1 used to return
 /// x = 2 with pdf 0, and x = 0 with pdf 0 at u = −1.
+///
+/// Release builds only: debug builds assert that every `sample` gets a uniform in [0, 1)
+/// (`mc_core::debug_assert_canonical!`, tested in each crate's `canonical` tests), and that
+/// assertion fires first. CI runs it in `cargo test --release`.
 #[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "feeds u outside [0, 1) on purpose, which debug builds assert against; run with --release"
+)]
 fn tables_clamp_uniforms_outside_the_unit_interval() {
     fn check<F: Float>() {
         let values = [F::ZERO, F::ONE, F::ZERO];

@@ -1,101 +1,12 @@
-//! Prints the measured accuracy table of the crate docs:
+//! Prints the measured figures of the 2D table and the alias table in the crate docs:
 //! `cargo test -p mc-inversion --release --test measure -- --ignored --nocapture`.
 //!
-//! For each sampler and precision, over the edge uniforms and the grid `k/2¹⁶`:
-//! - the largest round-trip error `|invert(sample(u)) − u|` in units of `ε_F + p(x)·ulp(x)`,
-//!   and in raw `ε_F`;
-//! - for f32, the largest distance in ulps of `sample(u)` from the f64 sampler's value
-//!   (correctly rounded to f32 first).
+//! The 1D samplers' accuracy and monotonicity tables are printed from the catalogue's list of
+//! them: `cargo test -p xtask --release -- --ignored --nocapture print_`.
 
 mod common;
 
-use common::{continuous_cases, roundtrip_errors, uniform_grid};
-use mc_core::Float;
-
-fn roundtrips<F: Float>() -> Vec<(&'static str, f64, f64)> {
-    let us = uniform_grid::<F>();
-    continuous_cases::<F>()
-        .iter()
-        .map(|case| {
-            let mut worst = (0.0f64, 0.0f64);
-            for &u in &us {
-                let (n, r, _) = roundtrip_errors(case.sampler.as_ref(), u);
-                worst = (worst.0.max(n), worst.1.max(r));
-            }
-            (case.name, worst.0, worst.1)
-        })
-        .collect()
-}
-
-/// Steps back between adjacent inputs: for 2¹⁶ starts `k/2¹⁶`, the next 256 floats after each.
-/// Returns (violations, the largest step back in ulps of the sample).
-fn monotonicity<F: Float>(case: &common::Case<F>) -> (usize, u64) {
-    let mut violations = 0;
-    let mut worst = 0;
-    for k in 0..1u32 << 16 {
-        let mut u = F::from_f64(k as f64 / 65536.0);
-        let mut previous = case.sampler.sample(u);
-        for _ in 0..256 {
-            u = u.next_up();
-            if u >= F::ONE {
-                break;
-            }
-            let x = case.sampler.sample(u);
-            if x < previous {
-                violations += 1;
-                worst = worst.max(mc_core::ulp::ulp_distance(x, previous));
-            }
-            previous = x;
-        }
-    }
-    (violations, worst)
-}
-
-#[test]
-#[ignore = "prints the monotonicity table; run in release with --nocapture"]
-fn print_monotonicity_table() {
-    println!(
-        "| sampler | f32 steps back (count / worst ulps) | f64 steps back (count / worst ulps) |"
-    );
-    println!("|---|---|---|");
-    for (single, double) in continuous_cases::<f32>()
-        .iter()
-        .zip(&continuous_cases::<f64>())
-    {
-        let (a, b) = (monotonicity(single), monotonicity(double));
-        println!(
-            "| {} | {} / {} | {} / {} |",
-            single.name, a.0, a.1, b.0, b.1
-        );
-    }
-}
-
-#[test]
-#[ignore = "prints the accuracy table; run in release with --nocapture"]
-fn print_accuracy_table() {
-    let us = uniform_grid::<f32>();
-    let singles = continuous_cases::<f32>();
-    let doubles = continuous_cases::<f64>();
-    let r32 = roundtrips::<f32>();
-    let r64 = roundtrips::<f64>();
-    println!(
-        "| sampler | f32 sample vs f64 (ulps) | f32 round trip (res / ε) | f64 round trip (res / ε) |"
-    );
-    println!("|---|---|---|---|");
-    for (k, (single, double)) in singles.iter().zip(&doubles).enumerate() {
-        let mut worst = 0u64;
-        for &u in &us {
-            let x = single.sampler.sample(u);
-            let reference = double.sampler.sample(u as f64);
-            worst = worst.max(mc_core::ulp::ulps_from_reference(x, reference));
-        }
-        let (a, b) = (&r32[k], &r64[k]);
-        println!(
-            "| {} | {} | {:.2} / {:.2} | {:.2} / {:.2} |",
-            single.name, worst, a.1, a.2, b.1, b.2
-        );
-    }
-}
+use common::uniform_grid;
 
 #[test]
 #[ignore = "prints the 2D and alias figures; run in release with --nocapture"]

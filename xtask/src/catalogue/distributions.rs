@@ -1,5 +1,6 @@
 //! mc-inversion's normal family, logistics, irregular and bilinear tables: builders and cases.
 
+use super::references::{self, Continuous1D, Swept};
 use crate::registry::{Built, CliFloat, Params, continuous, count, list, scalar};
 use crate::suite::{Sizes, case, own_cdf};
 use mc_core::{Sampler, Vector2};
@@ -295,6 +296,7 @@ pub fn weighted_reservoir<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, S
         cdf: None,
         pmf: Some(pmf),
         points: None,
+        continuous: None,
     })
 }
 
@@ -311,3 +313,95 @@ pub fn weighted_reservoir_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
     ));
     vec![c]
 }
+
+// --- the continuous 1D samplers' generic checks and sweep subjects ---------------------------
+
+/// The normal's generic checks and sweep (against its own f64 sampler).
+pub const NORMAL_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 2.0,
+    checked: &[
+        &[("mean", "0"), ("sigma", "1")],
+        &[("mean", "1"), ("sigma", "2")],
+    ],
+    swept: || {
+        vec![Swept::new(
+            "Normal(1, 2) vs its f64 sampler",
+            &[("mean", "1"), ("sigma", "2")],
+            false,
+            |p| references::own_f64("normal", p, true),
+        )]
+    },
+    ulp_limit: 1,
+};
+
+/// The log-normal's generic checks and sweep (always sampled, against its own f64 sampler).
+pub const LOG_NORMAL_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 2.0,
+    checked: &[&[("mu", "0"), ("sigma", "0.5")]],
+    swept: || {
+        vec![Swept::new(
+            "LogNormal(0, 0.5) vs its f64 sampler (sampled)",
+            &[("mu", "0"), ("sigma", "0.5")],
+            true,
+            |p| references::own_f64("log-normal", p, true),
+        )]
+    },
+    ulp_limit: 1,
+};
+
+/// The logistic's generic checks and sweep (against its own f64 sampler).
+pub const LOGISTIC_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 2.0,
+    checked: &[
+        &[("mean", "0"), ("scale", "1")],
+        &[("mean", "0.5"), ("scale", "0.3")],
+    ],
+    swept: || {
+        vec![Swept::new(
+            "Logistic(0.5, 0.3) vs its f64 sampler",
+            &[("mean", "0.5"), ("scale", "0.3")],
+            false,
+            |p| references::own_f64("logistic", p, true),
+        )]
+    },
+    ulp_limit: 1,
+};
+
+/// The trimmed logistic's generic checks and sweep at pbrt's hair parameters (the wide lobe
+/// always sampled), against its own f64 sampler.
+pub const TRIMMED_LOGISTIC_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 2.0,
+    checked: &[&[
+        ("scale", "0.3"),
+        ("min", "-3.1415927"),
+        ("max", "3.1415927"),
+    ]],
+    swept: || {
+        let pi = format!("{:?}", std::f32::consts::PI);
+        let minus_pi = format!("{:?}", -std::f32::consts::PI);
+        ["0.3", "4.28"]
+            .into_iter()
+            .map(|scale| {
+                let sampled = scale != "0.3";
+                Swept::new(
+                    &format!(
+                        "TrimmedLogistic({scale}, [−π, π]) vs its f64 sampler{}",
+                        if sampled { " (sampled)" } else { "" }
+                    ),
+                    &[("scale", scale), ("min", &minus_pi), ("max", &pi)],
+                    sampled,
+                    |p| references::own_f64("trimmed-logistic", p, false),
+                )
+            })
+            .collect()
+    },
+    ulp_limit: 1,
+};
+
+/// The irregular piecewise-linear table's generic checks (not swept).
+pub const IRREGULAR_PIECEWISE_LINEAR_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 4.0,
+    checked: &[&[("positions", "-1,-0.5,0.25,0.3,2"), ("values", "0,2,1,0,3")]],
+    swept: Vec::new,
+    ulp_limit: 1,
+};

@@ -1,5 +1,6 @@
 //! mc-inversion's samplers: builders and validation cases.
 
+use super::references::{self, Continuous1D, Swept};
 use crate::registry::{Built, CliFloat, Params, continuous, count, list, scalar, scalar_or};
 use crate::suite::{Sizes, case, own_cdf};
 use mc_inversion::{
@@ -234,6 +235,7 @@ pub fn alias<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
         cdf: None,
         pmf: Some(pmf),
         points: None,
+        continuous: None,
     })
 }
 
@@ -290,3 +292,174 @@ pub fn piecewise_constant_2d_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
     ));
     vec![c]
 }
+
+// --- the continuous 1D samplers' generic checks and sweep subjects ---------------------------
+
+/// The exponential's generic checks and sweep.
+pub const EXPONENTIAL_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 2.0,
+    checked: &[
+        &[("rate", "1")],
+        &[("rate", "2")],
+        &[("rate", "1e-3")],
+        &[("rate", "37.5")],
+        &[("rate", "1e30")],
+    ],
+    swept: || {
+        vec![
+            Swept::new(
+                "Exponential(1)",
+                &[("rate", "1")],
+                false,
+                references::exponential,
+            ),
+            // The f32 sampler evaluates −ln_1p(−u)·(1/λ) in f64 and rounds once, so a rate whose
+            // division rounds is held to the same 1 ulp.
+            Swept::new(
+                "Exponential(3.7) (sampled)",
+                &[("rate", "3.7")],
+                true,
+                references::exponential,
+            ),
+        ]
+    },
+    ulp_limit: 1,
+};
+
+/// The truncated exponential's generic checks and sweep.
+pub const TRUNCATED_EXPONENTIAL_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 2.0,
+    checked: &[
+        &[("rate", "1"), ("max", "2")],
+        &[("rate", "0"), ("max", "3")],
+        &[("rate", "1e-12"), ("max", "5")],
+        &[("rate", "1e-9"), ("max", "1")],
+        &[("rate", "50"), ("max", "1")],
+    ],
+    swept: || {
+        vec![Swept::new(
+            "TruncatedExponential(1.5, 2)",
+            &[("rate", "1.5"), ("max", "2")],
+            false,
+            references::truncated_exponential,
+        )]
+    },
+    ulp_limit: 1,
+};
+
+/// The linear density's generic checks and sweep (the decreasing ramp always sampled).
+pub const LINEAR_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 2.0,
+    checked: &[
+        &[("a", "1"), ("b", "1")],
+        &[("a", "0"), ("b", "1")],
+        &[("a", "1"), ("b", "0")],
+        &[("a", "0.3"), ("b", "5")],
+        &[("a", "1e-30"), ("b", "1")],
+    ],
+    swept: || {
+        vec![
+            Swept::new(
+                "Linear(0.3, 5)",
+                &[("a", "0.3"), ("b", "5")],
+                false,
+                references::linear,
+            ),
+            Swept::new(
+                "Linear(5, 0.3) (sampled)",
+                &[("a", "5"), ("b", "0.3")],
+                true,
+                references::linear,
+            ),
+        ]
+    },
+    ulp_limit: 1,
+};
+
+/// The tent's generic checks and sweep.
+pub const TENT_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 2.0,
+    checked: &[
+        &[("radius", "1")],
+        &[("radius", "1e-3")],
+        &[("radius", "1e4")],
+    ],
+    swept: || {
+        vec![Swept::new(
+            "Tent(1.5)",
+            &[("radius", "1.5")],
+            false,
+            references::tent,
+        )]
+    },
+    ulp_limit: 1,
+};
+
+/// The piecewise-constant table's generic checks and sweep.
+pub const PIECEWISE_CONSTANT_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 4.0,
+    checked: &[
+        &[("values", "1,2,3"), ("min", "0"), ("max", "1")],
+        &[("values", "0,0,1,0,2,0,0"), ("min", "-1"), ("max", "2")],
+        &[("values", "1,0,2"), ("min", "-1"), ("max", "2")],
+        &[("values", "5"), ("min", "0"), ("max", "1e-3")],
+        &[("values", "1e-20,1,1e10,0,7"), ("min", "10"), ("max", "20")],
+    ],
+    swept: || {
+        // 64 bins with zeros, a tiny bin and a dominant one, on [1, 9].
+        let values: Vec<String> = (0..64)
+            .map(|i| match i % 8 {
+                0 | 5 => 0.0f32,
+                3 => 1e-6,
+                _ => 1.0 + (i as f32 * 0.37).sin().abs() * 10.0,
+            })
+            .map(|v| format!("{v:?}"))
+            .collect();
+        vec![Swept::new(
+            "PiecewiseConstant1D(64 bins, zeros, on [1, 9])",
+            &[("values", &values.join(",")), ("min", "1"), ("max", "9")],
+            false,
+            references::piecewise_constant,
+        )]
+    },
+    ulp_limit: 1,
+};
+
+/// The piecewise-linear table's generic checks and sweep.
+pub const PIECEWISE_LINEAR_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 4.0,
+    checked: &[
+        &[("values", "0,1,0"), ("min", "0"), ("max", "2")],
+        &[("values", "1,1"), ("min", "-3"), ("max", "-1")],
+        &[("values", "0,0,1,3,0,0"), ("min", "0"), ("max", "5")],
+        &[("values", "2,1e-5,3,3,0"), ("min", "0"), ("max", "1")],
+        &[("values", "0,1,0,3"), ("min", "0"), ("max", "3")],
+    ],
+    swept: || {
+        vec![
+            Swept::new(
+                "PiecewiseLinear1D([0,0,1,3,0.5,0,2,2,1e-5,4,0] on [1, 9])",
+                &[
+                    ("values", "0,0,1,3,0.5,0,2,2,1e-5,4,0"),
+                    ("min", "1"),
+                    ("max", "9"),
+                ],
+                false,
+                references::piecewise_linear,
+            ),
+            // The table on which fuzz/piecewise_linear_1d found f64 stepping back by 16 ulps (the
+            // cancellation in min + (i + t)·h with min = −119, max = 0): f32 must stay monotone.
+            Swept::new(
+                "PiecewiseLinear1D([0.53125,0,0,0,1216,0,8704] on [−119, 0])",
+                &[
+                    ("values", "0.53125,0,0,0,1216,0,8704"),
+                    ("min", "-119"),
+                    ("max", "0"),
+                ],
+                false,
+                references::piecewise_linear,
+            ),
+        ]
+    },
+    ulp_limit: 1,
+};

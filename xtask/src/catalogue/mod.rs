@@ -8,10 +8,15 @@ pub(crate) mod hemisphere;
 mod inversion;
 mod lobes;
 mod qmc;
+pub mod references;
+
+#[cfg(test)]
+mod continuous_checks;
 
 use crate::registry::{Built, CliFloat, Param, Params};
 use crate::suite::Sizes;
 use mc_validate::suite::Case;
+pub use references::{Continuous1D, Swept};
 
 /// Builds an entry's sampler in precision `F` from its parameters and a seed (the seed matters
 /// only to randomized point sets).
@@ -30,6 +35,9 @@ pub struct Entry {
     pub(crate) build_f64: Builder<f64>,
     pub(crate) cases_f32: Cases<f32>,
     pub(crate) cases_f64: Cases<f64>,
+    /// For a continuous 1D sampler: its stated bound and the parameter sets of the generic
+    /// checks (`catalogue`'s tests) and of the exhaustive f32 sweep (`cargo xtask stress`).
+    pub continuous: Option<Continuous1D>,
 }
 
 /// A parameter that must be given.
@@ -51,9 +59,16 @@ const fn optional(name: &'static str, shape: &'static str) -> Param {
 }
 
 /// `entry!(name, [params], module::builder, module::cases)`: both precisions of a generic
-/// builder and a generic case list.
+/// builder and a generic case list; a continuous 1D sampler adds
+/// `, continuous: module::CONSTANT` (its [`Continuous1D`]).
 macro_rules! entry {
     ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident) => {
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None)
+    };
+    ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident, continuous: $hook_module:ident::$hook:ident) => {
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, Some($hook_module::$hook))
+    };
+    (@ $name:literal, [$($param:expr),*], $module:ident::$build:ident, $cases_module:ident::$cases:ident, $continuous:expr) => {
         Entry {
             name: $name,
             params: &[$($param),*],
@@ -61,6 +76,7 @@ macro_rules! entry {
             build_f64: $module::$build::<f64>,
             cases_f32: $cases_module::$cases::<f32>,
             cases_f64: $cases_module::$cases::<f64>,
+            continuous: $continuous,
         }
     };
 }
@@ -71,25 +87,29 @@ pub const ENTRIES: &[Entry] = &[
         "exponential",
         [required("rate", "")],
         inversion::exponential,
-        inversion::exponential_cases
+        inversion::exponential_cases,
+        continuous: inversion::EXPONENTIAL_1D
     ),
     entry!(
         "truncated-exponential",
         [required("rate", ""), required("max", "")],
         inversion::truncated_exponential,
-        inversion::truncated_exponential_cases
+        inversion::truncated_exponential_cases,
+        continuous: inversion::TRUNCATED_EXPONENTIAL_1D
     ),
     entry!(
         "linear",
         [required("a", ""), required("b", "")],
         inversion::linear,
-        inversion::linear_cases
+        inversion::linear_cases,
+        continuous: inversion::LINEAR_1D
     ),
     entry!(
         "tent",
         [required("radius", "")],
         inversion::tent,
-        inversion::tent_cases
+        inversion::tent_cases,
+        continuous: inversion::TENT_1D
     ),
     entry!(
         "piecewise-constant",
@@ -99,7 +119,8 @@ pub const ENTRIES: &[Entry] = &[
             optional("max", "")
         ],
         inversion::piecewise_constant,
-        inversion::piecewise_constant_cases
+        inversion::piecewise_constant_cases,
+        continuous: inversion::PIECEWISE_CONSTANT_1D
     ),
     entry!(
         "piecewise-linear",
@@ -109,7 +130,8 @@ pub const ENTRIES: &[Entry] = &[
             optional("max", "")
         ],
         inversion::piecewise_linear,
-        inversion::piecewise_linear_cases
+        inversion::piecewise_linear_cases,
+        continuous: inversion::PIECEWISE_LINEAR_1D
     ),
     entry!(
         "alias",
@@ -173,19 +195,22 @@ pub const ENTRIES: &[Entry] = &[
         "normal",
         [required("mean", ""), required("sigma", "")],
         distributions::normal,
-        distributions::normal_cases
+        distributions::normal_cases,
+        continuous: distributions::NORMAL_1D
     ),
     entry!(
         "log-normal",
         [required("mu", ""), required("sigma", "")],
         distributions::log_normal,
-        distributions::log_normal_cases
+        distributions::log_normal_cases,
+        continuous: distributions::LOG_NORMAL_1D
     ),
     entry!(
         "logistic",
         [required("mean", ""), required("scale", "")],
         distributions::logistic,
-        distributions::logistic_cases
+        distributions::logistic_cases,
+        continuous: distributions::LOGISTIC_1D
     ),
     entry!(
         "trimmed-logistic",
@@ -195,7 +220,8 @@ pub const ENTRIES: &[Entry] = &[
             required("max", "")
         ],
         distributions::trimmed_logistic,
-        distributions::trimmed_logistic_cases
+        distributions::trimmed_logistic_cases,
+        continuous: distributions::TRIMMED_LOGISTIC_1D
     ),
     entry!(
         "irregular-piecewise-linear",
@@ -204,7 +230,8 @@ pub const ENTRIES: &[Entry] = &[
             required("values", " v1,v2,...")
         ],
         distributions::irregular_piecewise_linear,
-        distributions::irregular_piecewise_linear_cases
+        distributions::irregular_piecewise_linear_cases,
+        continuous: distributions::IRREGULAR_PIECEWISE_LINEAR_1D
     ),
     entry!(
         "bilinear",
@@ -397,6 +424,13 @@ pub fn find(name: &str) -> Result<&'static Entry, String> {
 /// The mutants of the newer families (the older ones are in [`crate::suite::mutants`]).
 pub fn mutants<F: CliFloat>(sizes: Sizes) -> Vec<Case<F>> {
     lobes::mutants(sizes)
+}
+
+/// The continuous 1D entries with what they add, in catalogue order.
+pub fn continuous_1d() -> impl Iterator<Item = (&'static Entry, &'static Continuous1D)> {
+    ENTRIES
+        .iter()
+        .filter_map(|e| e.continuous.as_ref().map(|c| (e, c)))
 }
 
 /// Every entry's validation cases in precision `F`, in catalogue order.

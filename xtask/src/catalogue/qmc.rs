@@ -38,6 +38,7 @@ fn point_set<F: CliFloat>(dims: usize, points: PointsFn<F>) -> Built<F> {
         cdf: None,
         pmf: None,
         points: Some(points),
+        continuous: None,
     }
 }
 

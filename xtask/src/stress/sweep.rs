@@ -1,4 +1,6 @@
-//! Exhaustive sweeps of the continuous 1D samplers over every f32 in `[0, 1)`.
+//! Exhaustive sweeps of the continuous 1D samplers over every f32 in `[0, 1)`. The subjects
+//! are the catalogue's: each continuous 1D entry lists its swept parameter sets and their f64
+//! references ([`catalogue::Continuous1D`], [`catalogue::references`]).
 //!
 //! The f32 values in `[0, 1)` are exactly the bit patterns `0 ..= 0x3f7f_ffff` (0 up to
 //! `1 − 2⁻²⁴`), in increasing order: 1,065,353,216 of them. A full sweep visits each one; the
@@ -14,21 +16,17 @@
 //! - the distance in ulps of `x` from an f64 reference computed independently of the crate
 //!   (different algebraic forms where the crate's would lose digits, a Newton polish where
 //!   the inverse is a root). For the normal family and the logistics the reference is the
-//!   crate's own f64 sampler ([`own_f64_reference`]), whose accuracy `tests/normal_family.rs`
+//!   crate's own f64 sampler ([`catalogue::references::own_f64`]), whose accuracy `tests/normal_family.rs`
 //!   and the logistic tests measure against 60-digit values: the row then checks that the f32
 //!   sampler is the f64 one rounded, not the f64 one itself.
-//!
-//! (About 600 lines: the range walker, the sweep statistics and the f64 reference of each
-//! swept sampler.)
 
 use std::thread;
 
-use mc_core::Sampler;
 use mc_core::ulp::{ulp_distance, ulps_from_reference};
-use mc_inversion::{
-    ContinuousSampler, Exponential, Linear, LogNormal, Logistic, Normal, PiecewiseConstant1D,
-    PiecewiseLinear1D, Tent, TrimmedLogistic, TruncatedExponential,
-};
+use mc_inversion::ContinuousSampler;
+
+use crate::catalogue;
+use crate::registry::{SharedContinuous, build};
 
 use super::report::{Report, Worst, f32_input};
 
@@ -172,11 +170,11 @@ fn spacing(x: f32) -> f64 {
 }
 
 /// One sampler under sweep: the f32 sampler, its f64 reference inverse and its bounds.
-pub struct Subject<S> {
+pub struct Subject {
     /// The sampler with its parameters, as printed.
     pub name: String,
     /// The f32 sampler.
-    pub sampler: S,
+    pub sampler: SharedContinuous<f32>,
     /// The exact inverse CDF evaluated in f64.
     pub reference: Box<dyn Fn(f64) -> f64 + Sync>,
     /// The stated round-trip bound, in units of `ε + pdf(x)·ulp(x)`.
@@ -185,13 +183,8 @@ pub struct Subject<S> {
     pub ulp_limit: u64,
 }
 
-fn sweep_range<S: ContinuousSampler<f32>>(
-    subject: &Subject<S>,
-    plan: &Plan,
-    from: u64,
-    to: u64,
-) -> Stats {
-    let s = &subject.sampler;
+fn sweep_range(subject: &Subject, plan: &Plan, from: u64, to: u64) -> Stats {
+    let s: &dyn ContinuousSampler<f32> = &*subject.sampler;
     let (lo, hi) = s.support();
     let eps = f64::from(f32::EPSILON);
     let mut st = Stats::default();
@@ -225,12 +218,7 @@ fn sweep_range<S: ContinuousSampler<f32>>(
 }
 
 /// Sweeps one subject on `threads` threads and appends its rows.
-pub fn sweep<S: ContinuousSampler<f32> + Sync>(
-    subject: &Subject<S>,
-    plan: &Plan,
-    threads: usize,
-    report: &mut Report,
-) {
+pub fn sweep(subject: &Subject, plan: &Plan, threads: usize, report: &mut Report) {
     let n = plan.len();
     let started = std::time::Instant::now();
     let threads = threads.max(1) as u64;
@@ -332,327 +320,38 @@ pub fn sweep<S: ContinuousSampler<f32> + Sync>(
     );
 }
 
-// --- references ------------------------------------------------------------------------------
-
-/// `x = −ln(1 − u)/λ` with `ln_1p`, exact enough in f64 for every f32 `u`.
-fn exponential_reference(rate: f64) -> Box<dyn Fn(f64) -> f64 + Sync> {
-    Box::new(move |u| -(-u).ln_1p() / rate)
-}
-
-/// `x = −ln(1 − u(1 − e^(−k)))/λ`: through `ln_1p(u·expm1(−k))` below u = ½, and through
-/// `ln((1 − u) + u·e^(−k))` above, where `1 − u` is exact and the argument is far from 1.
-fn truncated_exponential_reference(rate: f64, max: f64) -> Box<dyn Fn(f64) -> f64 + Sync> {
-    let k = rate * max;
-    Box::new(move |u| {
-        if u < 0.5 {
-            -(u * (-k).exp_m1()).ln_1p() / rate
-        } else {
-            -((1.0 - u) + u * (-k).exp()).ln() / rate
-        }
-    })
-}
-
-/// The root of `t(a(2 − t) + bt)/(a + b) = u`, polished by one Newton step.
-fn linear_root(u: f64, a: f64, b: f64) -> f64 {
-    if a == b {
-        return u;
-    }
-    let denominator = a + ((1.0 - u) * a * a + u * b * b).sqrt();
-    if denominator == 0.0 {
-        return 0.0; // a = 0 and u = 0
-    }
-    let t0 = u * (a + b) / denominator;
-    let cdf = t0 * (a * (2.0 - t0) + b * t0) / (a + b);
-    let pdf = 2.0 * ((1.0 - t0) * a + t0 * b) / (a + b);
-    if pdf > 0.0 {
-        (t0 - (cdf - u) / pdf).clamp(0.0, 1.0)
-    } else {
-        t0
-    }
-}
-
-/// The tent's inverse: `r(√(2u) − 1)` below u = ⅛ (no cancellation: √(2u) ≤ ½),
-/// `−r(1 − 2u)/(1 + √(2u))` up to ½, and the mirror images above.
-fn tent_reference(radius: f64) -> Box<dyn Fn(f64) -> f64 + Sync> {
-    Box::new(move |u| {
-        if u < 0.5 {
-            let v = 2.0 * u;
-            if v <= 0.25 {
-                radius * (v.sqrt() - 1.0)
-            } else {
-                -radius * (1.0 - v) / (1.0 + v.sqrt())
-            }
-        } else {
-            let w = 2.0 - 2.0 * u; // 1 − v, exact
-            if w <= 0.25 {
-                radius * (1.0 - w.sqrt())
-            } else {
-                radius * (1.0 - w) / (1.0 + w.sqrt())
-            }
-        }
-    })
-}
-
-/// `min + h·(i + t)`. For `min > 0` the sum does not cancel; for the table on `[−119, 0]` it
-/// does, by the same amount as in the crate, and its f64 error (~10⁻¹⁴) stays far below an
-/// f32 ulp of the samples there (down to ~10⁻¹³ at the right end).
-fn grid_point(min: f64, h: f64, i: usize, t: f64) -> f64 {
-    min + h * (i as f64 + t)
-}
-
-/// A table's f64 CDF, accumulated like the crate documents (running sum over the total, in
-/// order), recomputed here independently.
-fn table_cdf(weights: &[f64]) -> Vec<f64> {
-    let total: f64 = weights.iter().sum();
-    let mut cdf = Vec::with_capacity(weights.len() + 1);
-    let mut running = 0.0;
-    cdf.push(0.0);
-    for &w in weights {
-        running += w;
-        cdf.push((running / total).min(1.0));
-    }
-    let n = weights.len();
-    cdf[n] = 1.0;
-    cdf
-}
-
-/// The bin `i` with `C[i] ≤ u < C[i+1]` and the fraction of `u` inside it.
-fn find_bin(cdf: &[f64], u: f64) -> (usize, f64) {
-    let n = cdf.len() - 1;
-    let i = cdf[1..n].partition_point(|&c| c <= u);
-    let width = cdf[i + 1] - cdf[i];
-    (
-        i,
-        if width > 0.0 {
-            ((u - cdf[i]) / width).clamp(0.0, 1.0)
-        } else {
-            0.0
-        },
-    )
-}
-
-fn piecewise_constant_reference(
-    values: &[f64],
-    min: f64,
-    max: f64,
-) -> Box<dyn Fn(f64) -> f64 + Sync> {
-    let cdf = table_cdf(values);
-    let h = (max - min) / values.len() as f64;
-    Box::new(move |u| {
-        let (i, t) = find_bin(&cdf, u);
-        grid_point(min, h, i, t)
-    })
-}
-
-fn piecewise_linear_reference(
-    values: &[f64],
-    min: f64,
-    max: f64,
-) -> Box<dyn Fn(f64) -> f64 + Sync> {
-    let masses: Vec<f64> = values.windows(2).map(|w| 0.5 * w[0] + 0.5 * w[1]).collect();
-    let cdf = table_cdf(&masses);
-    let h = (max - min) / masses.len() as f64;
-    let nodes = values.to_vec();
-    Box::new(move |u| {
-        let (i, r) = find_bin(&cdf, u);
-        let (a, b) = (nodes[i], nodes[i + 1]);
-        let scale = a.max(b);
-        let t = linear_root(r, a / scale, b / scale);
-        grid_point(min, h, i, t)
-    })
-}
-
-/// The representative subjects and sweeps them all, appending rows to `report`. The two
-/// secondary parameter sets (a rate whose division rounds, a decreasing ramp) always get the
-/// quick plan, to keep the full sweep within a few minutes.
+/// Sweeps every subject of the catalogue's continuous 1D entries ([`catalogue::Swept`]), in
+/// catalogue order, appending rows to `report`. The secondary parameter sets (a rate whose
+/// division rounds, a decreasing ramp, ...) always get the quick plan, to keep the full sweep
+/// within a few minutes.
 pub fn run(plan: &Plan, threads: usize, report: &mut Report) {
     let secondary = Plan::quick();
-    let exponential = |rate: f32, limit: u64| Subject {
-        name: format!("Exponential({rate})"),
-        sampler: Exponential::<f32>::new(rate).expect("representative rate"),
-        reference: exponential_reference(f64::from(rate)),
-        round_trip_bound: 2.0,
-        ulp_limit: limit,
-    };
-    sweep(&exponential(1.0, 1), plan, threads, report);
-    // The f32 sampler evaluates −ln_1p(−u)·(1/λ) in f64 and rounds once, so a rate whose
-    // division rounds is held to the same 1 ulp.
-    let mut second = exponential(3.7, 1);
-    second.name.push_str(" (sampled)");
-    sweep(&second, &secondary, threads, report);
-
-    let (rate, max) = (1.5f32, 2.0f32);
-    let truncated = Subject {
-        name: format!("TruncatedExponential({rate}, {max})"),
-        sampler: TruncatedExponential::<f32>::new(rate, max).expect("representative"),
-        reference: truncated_exponential_reference(f64::from(rate), f64::from(max)),
-        round_trip_bound: 2.0,
-        ulp_limit: 1,
-    };
-    sweep(&truncated, plan, threads, report);
-
-    for (a, b, sampled) in [(0.3f32, 5.0f32, false), (5.0, 0.3, true)] {
-        let (a64, b64) = (f64::from(a), f64::from(b));
-        let scale = a64.max(b64);
-        let linear = Subject {
-            name: format!(
-                "Linear({a}, {b}){}",
-                if sampled { " (sampled)" } else { "" }
-            ),
-            sampler: Linear::<f32>::new(a, b).expect("representative"),
-            reference: Box::new(move |u| linear_root(u, a64 / scale, b64 / scale)),
-            round_trip_bound: 2.0,
-            ulp_limit: 1,
-        };
-        sweep(
-            &linear,
-            if sampled { &secondary } else { plan },
-            threads,
-            report,
-        );
+    for (entry, continuous) in catalogue::continuous_1d() {
+        for swept in (continuous.swept)() {
+            let subject = subject(entry.name, continuous, &swept)
+                .unwrap_or_else(|e| panic!("the catalogue's sweep subject is valid: {e}"));
+            let plan = if swept.always_quick { &secondary } else { plan };
+            sweep(&subject, plan, threads, report);
+        }
     }
-
-    let radius = 1.5f32;
-    let tent = Subject {
-        name: format!("Tent({radius})"),
-        sampler: Tent::<f32>::new(radius).expect("representative"),
-        reference: tent_reference(f64::from(radius)),
-        round_trip_bound: 2.0,
-        ulp_limit: 1,
-    };
-    sweep(&tent, plan, threads, report);
-
-    // 64 bins with zeros, a tiny bin and a dominant one, on [1, 9].
-    let values: Vec<f32> = (0..64)
-        .map(|i| match i % 8 {
-            0 | 5 => 0.0,
-            3 => 1e-6,
-            _ => 1.0 + (i as f32 * 0.37).sin().abs() * 10.0,
-        })
-        .collect();
-    let values64: Vec<f64> = values.iter().map(|&v| f64::from(v)).collect();
-    let constant = Subject {
-        name: "PiecewiseConstant1D(64 bins, zeros, on [1, 9])".to_string(),
-        sampler: PiecewiseConstant1D::<f32>::new(&values, 1.0, 9.0).expect("representative"),
-        reference: piecewise_constant_reference(&values64, 1.0, 9.0),
-        round_trip_bound: 4.0,
-        ulp_limit: 1,
-    };
-    sweep(&constant, plan, threads, report);
-
-    let nodes: Vec<f32> = vec![0.0, 0.0, 1.0, 3.0, 0.5, 0.0, 2.0, 2.0, 1e-5, 4.0, 0.0];
-    let nodes64: Vec<f64> = nodes.iter().map(|&v| f64::from(v)).collect();
-    let linear_table = Subject {
-        name: "PiecewiseLinear1D([0,0,1,3,0.5,0,2,2,1e-5,4,0] on [1, 9])".to_string(),
-        sampler: PiecewiseLinear1D::<f32>::new(&nodes, 1.0, 9.0).expect("representative"),
-        reference: piecewise_linear_reference(&nodes64, 1.0, 9.0),
-        round_trip_bound: 4.0,
-        ulp_limit: 1,
-    };
-    sweep(&linear_table, plan, threads, report);
-
-    // The table on which fuzz/piecewise_linear_1d found f64 stepping back by 16 ulps (the
-    // cancellation in min + (i + t)·h with min = −119, max = 0): f32 must stay monotone.
-    let nodes: Vec<f32> = vec![0.53125, 0.0, 0.0, 0.0, 1216.0, 0.0, 8704.0];
-    let nodes64: Vec<f64> = nodes.iter().map(|&v| f64::from(v)).collect();
-    let fuzzed = Subject {
-        name: "PiecewiseLinear1D([0.53125,0,0,0,1216,0,8704] on [−119, 0])".to_string(),
-        sampler: PiecewiseLinear1D::<f32>::new(&nodes, -119.0, 0.0).expect("accepted by the crate"),
-        reference: piecewise_linear_reference(&nodes64, -119.0, 0.0),
-        round_trip_bound: 4.0,
-        ulp_limit: 1,
-    };
-    sweep(&fuzzed, plan, threads, report);
-
-    normal_and_logistic(plan, threads, report);
 }
 
-/// The crate's own f64 sampler as the reference of its f32 counterpart, at the same `u`
-/// (every f32 is an f64), except that `u = 0` is given as 2⁻¹⁴⁹ when `zero_as_smallest_f32`:
-/// the samplers that read 0 as the smallest positive value of their own type (Normal,
-/// LogNormal, Logistic) read it as 2⁻¹⁴⁹ in f32 and 2⁻¹⁰⁷⁴ in f64.
-fn own_f64_reference<S>(sampler: S, zero_as_smallest_f32: bool) -> Box<dyn Fn(f64) -> f64 + Sync>
-where
-    S: Sampler<f64, Uniform = f64, Point = f64> + Sync + 'static,
-{
-    let smallest = f64::from(f32::from_bits(1));
-    Box::new(move |u| {
-        let u = if zero_as_smallest_f32 && u == 0.0 {
-            smallest
-        } else {
-            u
-        };
-        sampler.sample(u)
+/// The f32 sampler and the f64 reference of one sweep subject of entry `name`.
+fn subject(
+    name: &str,
+    continuous: &catalogue::Continuous1D,
+    swept: &catalogue::Swept,
+) -> Result<Subject, String> {
+    let sampler = build::<f32>(name, &swept.params)?
+        .continuous
+        .ok_or_else(|| format!("`{name}` is not a continuous 1D sampler"))?;
+    Ok(Subject {
+        name: swept.label.clone(),
+        sampler,
+        reference: (swept.reference)(&swept.params)?,
+        round_trip_bound: continuous.round_trip_bound,
+        ulp_limit: continuous.ulp_limit,
     })
-}
-
-/// The normal family and the logistics, each against its own f64 sampler. The full plan
-/// sweeps Normal, Logistic and TrimmedLogistic at pbrt's hair parameters over every f32; the
-/// log-normal and the wide trimmed lobe always get the quick plan.
-fn normal_and_logistic(plan: &Plan, threads: usize, report: &mut Report) {
-    let secondary = Plan::quick();
-    let (mean, sigma) = (1.0f32, 2.0f32);
-    let normal = Subject {
-        name: format!("Normal({mean}, {sigma}) vs its f64 sampler"),
-        sampler: Normal::<f32>::new(mean, sigma).expect("representative"),
-        reference: own_f64_reference(
-            Normal::<f64>::new(f64::from(mean), f64::from(sigma)).expect("representative"),
-            true,
-        ),
-        round_trip_bound: 2.0,
-        ulp_limit: 1,
-    };
-    sweep(&normal, plan, threads, report);
-
-    let (mu, sigma) = (0.0f32, 0.5f32);
-    let log_normal = Subject {
-        name: format!("LogNormal({mu}, {sigma}) vs its f64 sampler (sampled)"),
-        sampler: LogNormal::<f32>::new(mu, sigma).expect("representative"),
-        reference: own_f64_reference(
-            LogNormal::<f64>::new(f64::from(mu), f64::from(sigma)).expect("representative"),
-            true,
-        ),
-        round_trip_bound: 2.0,
-        ulp_limit: 1,
-    };
-    sweep(&log_normal, &secondary, threads, report);
-
-    let (mean, scale) = (0.5f32, 0.3f32);
-    let logistic = Subject {
-        name: format!("Logistic({mean}, {scale}) vs its f64 sampler"),
-        sampler: Logistic::<f32>::new(mean, scale).expect("representative"),
-        reference: own_f64_reference(
-            Logistic::<f64>::new(f64::from(mean), f64::from(scale)).expect("representative"),
-            true,
-        ),
-        round_trip_bound: 2.0,
-        ulp_limit: 1,
-    };
-    sweep(&logistic, plan, threads, report);
-
-    let pi = std::f32::consts::PI;
-    for (scale, sampled) in [(0.3f32, false), (4.28f32, true)] {
-        let trimmed = Subject {
-            name: format!(
-                "TrimmedLogistic({scale}, [−π, π]) vs its f64 sampler{}",
-                if sampled { " (sampled)" } else { "" }
-            ),
-            sampler: TrimmedLogistic::<f32>::new(scale, -pi, pi).expect("representative"),
-            reference: own_f64_reference(
-                TrimmedLogistic::<f64>::new(f64::from(scale), f64::from(-pi), f64::from(pi))
-                    .expect("representative"),
-                false,
-            ),
-            round_trip_bound: 2.0,
-            ulp_limit: 1,
-        };
-        sweep(
-            &trimmed,
-            if sampled { &secondary } else { plan },
-            threads,
-            report,
-        );
-    }
 }
 
 #[cfg(test)]
@@ -677,25 +376,21 @@ mod tests {
     }
 
     #[test]
-    fn references_agree_with_closed_forms() {
-        let e = exponential_reference(2.0);
-        assert!((e(0.5) - std::f64::consts::LN_2 / 2.0).abs() <= 1e-16);
-        let t = truncated_exponential_reference(1.0, 2.0);
-        for u in [1e-30, 0.25, 0.5, 0.75, 1.0 - 1e-7] {
-            let x = t(u);
-            let cdf = (-x).exp_m1() / (-2.0f64).exp_m1();
-            assert!(
-                (cdf - u).abs() <= 1e-15 * u.max(1e-300) + 1e-300,
-                "{u} {x} {cdf}"
-            );
+    fn every_subject_builds_with_its_reference() {
+        let mut count = 0;
+        for (entry, continuous) in catalogue::continuous_1d() {
+            for swept in (continuous.swept)() {
+                let s = subject(entry.name, continuous, &swept).expect("a valid subject");
+                let x = s.sampler.sample(0.5);
+                let reference = (s.reference)(0.5);
+                assert!(
+                    ulps_from_reference(x, reference) <= s.ulp_limit,
+                    "{}: {x} vs {reference}",
+                    s.name
+                );
+                count += 1;
+            }
         }
-        let tent = tent_reference(1.0);
-        assert_eq!(tent(0.5), 0.0);
-        assert!((tent(0.125) + 0.5).abs() <= 1e-16);
-        assert!((tent(0.875) - 0.5).abs() <= 1e-16);
-        assert!((linear_root(0.25, 0.0, 1.0) - 0.5).abs() <= 1e-16);
-        let pc = piecewise_constant_reference(&[1.0, 0.0, 3.0], 0.0, 3.0);
-        assert_eq!(pc(0.25), 2.0);
-        assert_eq!(pc(0.0), 0.0);
+        assert_eq!(count, 14, "the sweep's subjects");
     }
 }

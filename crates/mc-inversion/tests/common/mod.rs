@@ -1,120 +1,19 @@
-//! Shared test cases and checks, generic over the float type.
+//! Shared checks of a continuous sampler, generic over the float type. The list of every
+//! continuous sampler they run on is the catalogue's (`xtask/src/catalogue/`): its tests
+//! (`xtask/src/catalogue/continuous_checks.rs`) include this file, and this crate's tests run
+//! the same checks on their own per-sampler cases.
 #![allow(dead_code)]
 
 use mc_core::Float;
-use mc_inversion::{
-    ContinuousSampler, Exponential, Linear, PiecewiseConstant1D, PiecewiseLinear1D, Tent,
-    TruncatedExponential,
-};
+use mc_inversion::ContinuousSampler;
+use std::sync::Arc;
 
 /// A named continuous sampler with its stated round-trip bound.
 pub struct Case<F: Float> {
-    pub name: &'static str,
-    pub sampler: Box<dyn ContinuousSampler<F>>,
+    pub name: String,
+    pub sampler: Arc<dyn ContinuousSampler<F>>,
     /// `|invert(sample(u)) − u| ≤ bound · (ε_F + p(x)·ulp(x))` where ε_F = 2⁻²³ (f32) or 2⁻⁵² (f64).
     pub roundtrip_eps: f64,
-}
-
-/// Parameters go through f32 first, so that the f32 and f64 cases are the same distribution
-/// and the f64 one is a reference for the f32 one.
-fn f<F: Float>(x: f64) -> F {
-    F::from_f64(x as f32 as f64)
-}
-
-fn fs<F: Float>(xs: &[f64]) -> Vec<F> {
-    xs.iter().map(|&x| f(x)).collect()
-}
-
-/// Every continuous sampler of the crate, with parameters from ordinary to extreme.
-pub fn continuous_cases<F: Float>() -> Vec<Case<F>> {
-    let mut cases: Vec<Case<F>> = Vec::new();
-    macro_rules! case {
-        ($name:expr, $bound:expr, $s:expr) => {
-            cases.push(Case {
-                name: $name,
-                sampler: Box::new($s.unwrap()),
-                roundtrip_eps: $bound,
-            })
-        };
-    }
-    case!("Exponential(1)", 2.0, Exponential::<F>::new(F::ONE));
-    case!("Exponential(1e-3)", 2.0, Exponential::<F>::new(f(1e-3)));
-    case!("Exponential(37.5)", 2.0, Exponential::<F>::new(f(37.5)));
-    case!("Exponential(1e30)", 2.0, Exponential::<F>::new(f(1e30)));
-    case!(
-        "TruncatedExponential(1, 2)",
-        2.0,
-        TruncatedExponential::<F>::new(F::ONE, F::TWO)
-    );
-    case!(
-        "TruncatedExponential(0, 3)",
-        2.0,
-        TruncatedExponential::<F>::new(F::ZERO, f(3.0))
-    );
-    case!(
-        "TruncatedExponential(1e-12, 5)",
-        2.0,
-        TruncatedExponential::<F>::new(f(1e-12), f(5.0))
-    );
-    case!(
-        "TruncatedExponential(1e-9, 1)",
-        2.0,
-        TruncatedExponential::<F>::new(f(1e-9), F::ONE)
-    );
-    case!(
-        "TruncatedExponential(50, 1)",
-        2.0,
-        TruncatedExponential::<F>::new(f(50.0), F::ONE)
-    );
-    case!("Linear(1, 1)", 2.0, Linear::<F>::new(F::ONE, F::ONE));
-    case!("Linear(0, 1)", 2.0, Linear::<F>::new(F::ZERO, F::ONE));
-    case!("Linear(1, 0)", 2.0, Linear::<F>::new(F::ONE, F::ZERO));
-    case!("Linear(0.3, 5)", 2.0, Linear::<F>::new(f(0.3), f(5.0)));
-    case!("Linear(1e-30, 1)", 2.0, Linear::<F>::new(f(1e-30), F::ONE));
-    case!("Tent(1)", 2.0, Tent::<F>::new(F::ONE));
-    case!("Tent(1e-3)", 2.0, Tent::<F>::new(f(1e-3)));
-    case!("Tent(1e4)", 2.0, Tent::<F>::new(f(1e4)));
-    case!(
-        "PiecewiseConstant1D[1,2,3] on [0,1]",
-        4.0,
-        PiecewiseConstant1D::<F>::new(&fs(&[1.0, 2.0, 3.0]), F::ZERO, F::ONE)
-    );
-    case!(
-        "PiecewiseConstant1D[0,0,1,0,2,0,0] on [-1,2]",
-        4.0,
-        PiecewiseConstant1D::<F>::new(&fs(&[0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.0]), -F::ONE, F::TWO)
-    );
-    case!(
-        "PiecewiseConstant1D[5] on [0,1e-3]",
-        4.0,
-        PiecewiseConstant1D::<F>::new(&fs(&[5.0]), F::ZERO, f(1e-3))
-    );
-    case!(
-        "PiecewiseConstant1D[1e-20,1,1e10,0,7] on [10,20]",
-        4.0,
-        PiecewiseConstant1D::<F>::new(&fs(&[1e-20, 1.0, 1e10, 0.0, 7.0]), f(10.0), f(20.0))
-    );
-    case!(
-        "PiecewiseLinear1D[0,1,0] on [0,2]",
-        4.0,
-        PiecewiseLinear1D::<F>::new(&fs(&[0.0, 1.0, 0.0]), F::ZERO, F::TWO)
-    );
-    case!(
-        "PiecewiseLinear1D[1,1] on [-3,-1]",
-        4.0,
-        PiecewiseLinear1D::<F>::new(&fs(&[1.0, 1.0]), f(-3.0), -F::ONE)
-    );
-    case!(
-        "PiecewiseLinear1D[0,0,1,3,0,0] on [0,5]",
-        4.0,
-        PiecewiseLinear1D::<F>::new(&fs(&[0.0, 0.0, 1.0, 3.0, 0.0, 0.0]), F::ZERO, f(5.0))
-    );
-    case!(
-        "PiecewiseLinear1D[2,1e-5,3,3,0] on [0,1]",
-        4.0,
-        PiecewiseLinear1D::<F>::new(&fs(&[2.0, 1e-5, 3.0, 3.0, 0.0]), F::ZERO, F::ONE)
-    );
-    cases
 }
 
 /// The edge uniforms plus a dense grid `k/2¹⁶`, sorted.
@@ -176,7 +75,7 @@ pub fn roundtrip_error<F: Float>(s: &dyn ContinuousSampler<F>, u: F) -> (f64, u6
 /// The sampler invariants at one `u`.
 pub fn check_point<F: Float>(case: &Case<F>, u: F) {
     let s = case.sampler.as_ref();
-    let name = case.name;
+    let name = &case.name;
     let x = s.sample(u);
     let (lo, hi) = s.support();
     assert!(x.is_finite(), "{name} [{}]: sample({u:e}) = {x:e}", F::NAME);
