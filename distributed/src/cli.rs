@@ -36,7 +36,6 @@ estimate. Counts: integers such as 65536, 1_000_000 or 1e8.";
 
 /// What the binary was asked to do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[non_exhaustive]
 pub enum Command {
     /// Plain Monte Carlo.
     Mc(McProblem),

@@ -16,8 +16,9 @@ use crate::partition::{items_of_rank, wave_bounds};
 
 /// Runs `items` work items on the ranks of `comm`: rank `c mod size` calls `compute(c)`, and on
 /// rank 0 `consume` receives every item's accumulator in item order 0, 1, 2, …. Returns
-/// whether this rank is rank 0 (the one that consumed). Every rank must call it with the same
-/// `items`.
+/// whether this rank is rank 0 (the one that consumed). Collective: every rank must call it
+/// with the same `items`. Errors (a rank's bytes unreadable, a wrong count) are found on
+/// rank 0, which still completes every gather, stops consuming and returns the first one.
 pub fn run_items<C: Communicator>(
     comm: &C,
     items: u64,
@@ -27,6 +28,7 @@ pub fn run_items<C: Communicator>(
     let ranks = comm.size() as u64;
     let rank = comm.rank() as u64;
     let root = comm.process_at_rank(0);
+    let mut failure = None;
     for wave in wave_bounds(items, ranks) {
         let states: Vec<Accumulator> = items_of_rank(wave.clone(), ranks, rank)
             .map(&compute)
@@ -49,15 +51,30 @@ pub fn run_items<C: Communicator>(
         let mut total: Count = 0;
         for &length in &lengths {
             displacements.push(total);
-            total = total
-                .checked_add(length)
-                .ok_or(DistributedError::WaveTooLarge { wave: wave.clone() })?;
+            match total.checked_add(length) {
+                Some(sum) => total = sum,
+                None => {
+                    // The other ranks are already sending: a Gatherv that cannot hold them
+                    // cannot be posted, so the job ends here. Unreachable while a wave's
+                    // accumulators (ITEMS_PER_WAVE of about 220 bytes) fit in 2³¹ − 1 bytes.
+                    eprintln!(
+                        "mc-distributed: {}",
+                        DistributedError::WaveTooLarge { wave }
+                    );
+                    comm.abort(1);
+                }
+            }
         }
         let mut buffer = vec![0u8; total as usize];
         {
             let mut partition =
                 PartitionMut::new(&mut buffer[..], &lengths[..], &displacements[..]);
             root.gather_varcount_into_root(bytes, &mut partition);
+        }
+        // After a failure rank 0 keeps taking part in the gathers, so that no rank is left
+        // waiting in one, and reports the first failure at the end.
+        if failure.is_some() {
+            continue;
         }
         let per_rank = lengths
             .iter()
@@ -67,10 +84,16 @@ pub fn run_items<C: Communicator>(
                 let start = start as usize;
                 decode(&buffer[start..start + length as usize], rank as u64)
             })
-            .collect::<Result<Vec<_>, _>>()?;
-        assemble(wave, per_rank)?.into_iter().for_each(&mut consume);
+            .collect::<Result<Vec<_>, _>>();
+        match per_rank.and_then(|per_rank| assemble(wave, per_rank)) {
+            Ok(states) => states.into_iter().for_each(&mut consume),
+            Err(error) => failure = Some(error),
+        }
     }
-    Ok(rank == 0)
+    match failure {
+        Some(error) => Err(error),
+        None => Ok(rank == 0),
+    }
 }
 
 /// What [`run_items`] does on `ranks` ranks, in one process and without MPI: each simulated

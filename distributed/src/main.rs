@@ -84,9 +84,6 @@ fn run<C: Communicator>(world: &C) -> ExitCode {
             })
         }
         Command::Check => check(world),
-        // Command is non-exhaustive only towards other crates.
-        #[allow(unreachable_patterns)]
-        _ => Ok(true),
     };
     match outcome {
         Ok(true) => ExitCode::SUCCESS,

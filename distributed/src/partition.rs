@@ -12,7 +12,7 @@ use core::ops::Range;
 pub const ITEMS_PER_RANK_PER_WAVE: u64 = 1024;
 
 /// The most items of a wave, whatever the number of ranks (while there are fewer ranks than
-/// this): it bounds what rank 0 holds at once (one serialized accumulator, about 250 bytes,
+/// this): it bounds what rank 0 holds at once (one serialized accumulator, about 220 bytes,
 /// per item of the wave) and keeps a wave's bytes within MPI's `int` counts.
 pub const ITEMS_PER_WAVE: u64 = 1 << 20;
 

@@ -186,3 +186,24 @@ fn chunks_of_zero_samples_are_a_typed_error() {
         DistributedError::ZeroChunkSize
     );
 }
+
+#[test]
+fn a_waves_bytes_fit_in_mpis_int_counts() {
+    // Long floats everywhere (17 significant digits, 3-digit exponents); counts of at most 20
+    // digits add at most 60 bytes to what this one holds.
+    let mut state = Accumulator::new();
+    for x in [
+        -1.234_567_890_123_456_7e-300,
+        9.876_543_210_987_654e300,
+        f64::NAN,
+    ] {
+        state.push(x);
+    }
+    state.merge(&mc(1_000, 1_000).chunk_state(0));
+    state.push(-2.345_678_901_234_567_8e-301);
+    let one = merge::encode(std::slice::from_ref(&state)).unwrap().len();
+    let per_item = one + 60;
+    assert!(per_item <= 400, "{per_item} bytes per accumulator");
+    let wave = mc_distributed::partition::ITEMS_PER_WAVE as usize;
+    assert!(wave * per_item <= i32::MAX as usize);
+}
