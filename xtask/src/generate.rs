@@ -2,6 +2,7 @@
 //! Joe–Kuo data file `crates/mc-qmc/data/new-joe-kuo-6.21201.1024.txt` (see that folder's
 //! README). A test checks that the committed file is exactly what [`sobol_directions`] writes.
 
+use crate::cli::{self, Arg, Command};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -102,31 +103,42 @@ pub(crate) const JOE_KUO_6_21201: [[u16; SOBOL_ROW_WIDTH]; SOBOL_TABLE_DIMENSION
     Ok(out)
 }
 
-/// `cargo xtask generate <WHAT>`.
+/// The command line of `cargo xtask generate`.
+pub const COMMAND: Command = Command {
+    name: "generate",
+    about: "Regenerates a generated source file from its data: `sobol-directions` writes \
+crates/mc-qmc/src/joe_kuo.rs from crates/mc-qmc/data/new-joe-kuo-6.21201.1024.txt.",
+    args: &[Arg {
+        name: "WHAT",
+        required: true,
+        choices: &["sobol-directions"],
+        help: "what to regenerate",
+    }],
+    options: &[],
+    free_options: None,
+};
+
+/// `cargo xtask generate <WHAT>`: the exit code.
 pub fn main(args: &[String]) -> i32 {
-    match args {
-        [what] if what == "sobol-directions" => {
-            let result = std::fs::read_to_string(data_path())
-                .map_err(|e| format!("{}: {e}", data_path().display()))
-                .and_then(|data| sobol_directions(&data))
-                .and_then(|text| {
-                    std::fs::write(output_path(), text)
-                        .map_err(|e| format!("{}: {e}", output_path().display()))
-                });
-            match result {
-                Ok(()) => {
-                    println!("wrote {}", output_path().display());
-                    0
-                }
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    1
-                }
-            }
+    if let Err(stop) = COMMAND.parse(args) {
+        return stop.report();
+    }
+    // `sobol-directions`, the one choice.
+    let result = std::fs::read_to_string(data_path())
+        .map_err(|e| format!("{}: {e}", data_path().display()))
+        .and_then(|data| sobol_directions(&data))
+        .and_then(|text| {
+            std::fs::write(output_path(), text)
+                .map_err(|e| format!("{}: {e}", output_path().display()))
+        });
+    match result {
+        Ok(()) => {
+            println!("wrote {}", output_path().display());
+            cli::SUCCESS
         }
-        _ => {
-            eprintln!("usage: cargo xtask generate sobol-directions");
-            2
+        Err(e) => {
+            eprintln!("error: {e}");
+            cli::FAILED
         }
     }
 }

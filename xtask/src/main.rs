@@ -1,8 +1,9 @@
-//! `cargo xtask`: project tasks.
+//! `cargo xtask`: project tasks. Every subcommand's command line goes through [`cli`] (`--help`
+//! per subcommand, "did you mean", exit code 0 success, 1 a failed check, 2 bad input).
 //!
 //! - `cargo xtask validate [--quick] [--seed S] [--filter NAME] [--samples N]`: the statistical
-//!   validation of every sampler in f32 and f64 (the harness is the `mc-validate` crate, the
-//!   samplers are listed once in [`catalogue`]). Exit code 1 on any failed row, with
+//!   validation of every sampler in f32 and f64 (see [`validate`]; the harness is the
+//!   `mc-validate` crate, the samplers are listed once in [`catalogue`]). Exit code 1 on any failed row, with
 //!   `<slug>.csv` and `<slug>.svg` per failure under `target/validate/` (or `--out DIR`);
 //!   `--include-broken` adds a deliberately broken sampler, for the tests.
 //!   Sample counts (`--quick` / full): KS 2·10⁵ / 2·10⁶; χ² 10⁶ / 10⁷; the 1/1.01 cosine
@@ -22,147 +23,277 @@
 
 mod bench;
 mod catalogue;
+mod cli;
 mod estimators;
 mod generate;
 mod registry;
 mod sample;
 mod stress;
 mod suite;
+mod validate;
 
-use std::time::Instant;
+use cli::{Command, Stop, flag, option};
 
-const USAGE: &str = "usage: cargo xtask validate [--quick] [--seed S] [--filter NAME] [--samples N] [--out DIR]\n       cargo xtask sample <SAMPLER> [--PARAM VALUE]... [--precision f32|f64] [--n N] [--seed S] [--u-from-stdin] [--pdf]\n       cargo xtask sample --list\n       cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc|kernels] [--threads N]\n       cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]\n       cargo xtask bench --peers [--quick] [--only BENCH[,BENCH...]] [--no-run] [--criterion-dir DIR] [--out DIR]\n       cargo xtask generate sobol-directions";
+/// The subcommands, with what `cargo xtask --help` says of each.
+const COMMANDS: &[(&str, &str)] = &[
+    (
+        "validate",
+        "statistical validation of every sampler (see `validate --help`)",
+    ),
+    ("sample", "samples of any sampler for outside tools"),
+    (
+        "stress",
+        "exhaustive and edge sweeps of numerical stability",
+    ),
+    (
+        "bench",
+        "run time against error; `bench --peers`: the ratio table against the peers",
+    ),
+    (
+        "generate",
+        "regenerate generated sources (the Sobol direction numbers)",
+    ),
+];
 
-struct ValidateOptions {
-    quick: bool,
-    seed: u64,
-    filter: Option<String>,
-    samples: Option<usize>,
-    out: std::path::PathBuf,
-    include_broken: bool,
+/// The command line of `cargo xtask bench` (checked here; `bench` reads the values).
+const BENCH: Command = Command {
+    name: "bench",
+    about: "Run time against error of every configuration on every problem: RMSE over R \
+replicates at N = 2⁴ … 2^K, wall time, slopes, efficiency; writes target/bench/report.md and \
+the plots. `--peers` runs the criterion benches against their peers instead (see `bench --peers --help`).",
+    args: &[],
+    options: &[
+        flag("quick", "N ≤ 2¹⁴ and a 1 s budget per level"),
+        flag(
+            "smoke",
+            "N ≤ 2⁶, R = 4: every path in seconds, figures meaningless",
+        ),
+        option(
+            "replicates",
+            "R",
+            "independent replicates (≥ 2; default 30)",
+        ),
+        option("max-log2", "K", "the largest N is 2^K (4..=24)"),
+        option("seed", "S", "the seed (default 2026)"),
+        option(
+            "budget",
+            "SECONDS",
+            "stop growing N once a level would take longer",
+        ),
+        option("out", "DIR", "where the report goes (default target/bench)"),
+        flag(
+            "peers",
+            "the ratio table against the peers instead (see `bench --peers --help`)",
+        ),
+    ],
+    free_options: None,
+};
+
+/// The command line of `cargo xtask bench --peers`.
+const BENCH_PEERS: Command = Command {
+    name: "bench --peers",
+    about: "Runs every criterion bench of montecarlo-benches side by side with its peers and \
+writes target/bench/ratios.md: ours/peer in f32 and f64, the target and whether it is met. \
+Exit code 1 if an estimate is missing.",
+    args: &[],
+    options: &[
+        flag("quick", "criterion's --warm-up-time 1 --measurement-time 2"),
+        option(
+            "only",
+            "BENCH[,BENCH...]",
+            "only these benches, in this order",
+        ),
+        flag(
+            "no-run",
+            "build the table from the estimates already on disk",
+        ),
+        option("criterion-dir", "DIR", "where criterion's estimates are"),
+        option("out", "DIR", "where the table goes (default target/bench)"),
+    ],
+    free_options: None,
+};
+
+/// The words of a command line `bench` reads: as given (the ratio table quotes them), with
+/// `--name=value` split into `--name value`.
+fn normalized(args: &[String]) -> Vec<String> {
+    args.iter()
+        .flat_map(
+            |a| match a.strip_prefix("--").and_then(|b| b.split_once('=')) {
+                Some((name, value)) => vec![format!("--{name}"), value.to_string()],
+                None => vec![a.clone()],
+            },
+        )
+        .collect()
 }
 
-fn parse_validate(args: &[String]) -> Result<ValidateOptions, String> {
-    let mut o = ValidateOptions {
-        quick: false,
-        seed: 2026,
-        filter: None,
-        samples: None,
-        out: std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/validate"),
-        include_broken: false,
+/// `cargo xtask bench ...`: checked by [`BENCH`] or [`BENCH_PEERS`], then run by [`bench::main`].
+fn bench(args: &[String]) -> Result<i32, Stop> {
+    if args.iter().any(|a| a == "--peers") {
+        let rest: Vec<String> = args.iter().filter(|a| *a != "--peers").cloned().collect();
+        BENCH_PEERS.parse(&rest)?;
+    } else {
+        BENCH.parse(args)?;
+    }
+    Ok(bench::main(&normalized(args)))
+}
+
+/// `cargo xtask --help`.
+fn help() -> String {
+    let mut text = String::from("usage: cargo xtask <COMMAND> [OPTIONS]\n\nCommands:\n");
+    for (name, about) in COMMANDS {
+        text.push_str(&format!("  {name:<10} {about}\n"));
+    }
+    text.push_str("\n`cargo xtask <COMMAND> --help` lists a command's options.\n");
+    text
+}
+
+/// The exit code of `cargo xtask ARGS`.
+fn run(args: &[String]) -> i32 {
+    let Some(first) = args.first() else {
+        eprint!("{}", help());
+        return cli::BAD_INPUT;
     };
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut value = |name: &str| {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{name} needs a value"))
-        };
-        match a.as_str() {
-            "--quick" => o.quick = true,
-            "--include-broken" => o.include_broken = true,
-            "--seed" => {
-                let v = value("--seed")?;
-                o.seed = v
-                    .parse()
-                    .map_err(|_| format!("--seed: `{v}` is not a u64"))?;
+    let rest = &args[1..];
+    match first.as_str() {
+        "validate" => validate::main(rest),
+        "sample" => sample::main(rest),
+        "stress" => stress::main(rest),
+        "bench" => bench(rest).unwrap_or_else(|stop| stop.report()),
+        "generate" => generate::main(rest),
+        "--help" | "-h" | "help" => match rest.first() {
+            Some(command) if command != "--help" => {
+                let mut again = vec![command.clone(), "--help".into()];
+                again.extend(rest[1..].iter().cloned());
+                run(&again)
             }
-            "--filter" => o.filter = Some(value("--filter")?),
-            "--samples" => {
-                let v = value("--samples")?;
-                o.samples = Some(
-                    v.parse()
-                        .ok()
-                        .filter(|&n| n >= 100)
-                        .ok_or_else(|| format!("--samples: `{v}` is not a count ≥ 100"))?,
-                );
-            }
-            "--out" => o.out = value("--out")?.into(),
-            other => return Err(format!("unknown option `{other}`")),
-        }
+            _ => Stop::Help(help()).report(),
+        },
+        other => Stop::Bad(format!(
+            "unknown subcommand `{other}`{} (see `cargo xtask --help`)",
+            cli::suggestion(other, COMMANDS.iter().map(|(n, _)| *n))
+        ))
+        .report(),
     }
-    Ok(o)
-}
-
-fn run_validate(o: &ValidateOptions) -> i32 {
-    let start = Instant::now();
-    let sizes = suite::Sizes::new(o.quick, o.samples);
-    let keep = |name: &str| o.filter.as_deref().is_none_or(|f| name.contains(f));
-    let mut jobs = Vec::new();
-    macro_rules! add {
-        ($f:ty) => {{
-            let mut cases = catalogue::cases::<$f>(sizes);
-            cases.extend(suite::mutants::<$f>(sizes));
-            cases.extend(catalogue::mutants::<$f>(sizes));
-            if o.include_broken {
-                cases.extend(suite::broken::<$f>(sizes));
-            }
-            cases.retain(|c| keep(&c.name));
-            jobs.extend(mc_validate::suite::jobs(cases, o.seed));
-        }};
-    }
-    add!(f32);
-    add!(f64);
-    let threads = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1);
-    let mut rows = mc_validate::suite::run_jobs(jobs, threads);
-    rows.extend(estimators::rows::<f32>(o.quick, o.seed, &keep));
-    rows.extend(estimators::rows::<f64>(o.quick, o.seed, &keep));
-    if rows.is_empty() {
-        eprintln!("error: no case matches the filter");
-        return 2;
-    }
-    mc_validate::suite::decide(&mut rows);
-    print!("{}", mc_validate::report::table(&rows));
-    let real = rows.iter().filter(|r| !r.mutant).count();
-    let failures: Vec<&mc_validate::suite::Row> = rows.iter().filter(|r| r.failed).collect();
-    for row in &failures {
-        match (
-            mc_validate::report::write_csv(row, &o.out),
-            mc_validate::plot::write_svg(row, &o.out),
-        ) {
-            (Ok(c), Ok(s)) => println!("failure artefacts: {} {}", c.display(), s.display()),
-            (c, s) => eprintln!(
-                "error: could not write the artefacts of a failed row: {:?} {:?}",
-                c.err(),
-                s.err()
-            ),
-        }
-    }
-    println!(
-        "{} rows ({} tests under Holm's correction at α = {}: first threshold α/m = {:.2e}, Šidák level {:.2e}; {} mutant rows, rejected below α/m), {} failed, seed {}, {:.1} s",
-        rows.len(),
-        real,
-        mc_validate::suite::ALPHA,
-        mc_validate::suite::ALPHA / real.max(1) as f64,
-        mc_validate::stats::multi::sidak_level(mc_validate::suite::ALPHA, real),
-        rows.len() - real,
-        failures.len(),
-        o.seed,
-        start.elapsed().as_secs_f64()
-    );
-    if failures.is_empty() { 0 } else { 1 }
 }
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let code = match args.first().map(String::as_str) {
-        Some("validate") => match parse_validate(&args[1..]) {
-            Ok(o) => run_validate(&o),
-            Err(e) => {
-                eprintln!("error: {e}");
-                2
+    std::process::exit(run(&args));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every subcommand's command line, as `--help` shows it.
+    fn commands() -> [&'static Command; 6] {
+        [
+            &validate::COMMAND,
+            &sample::COMMAND,
+            &stress::COMMAND,
+            &BENCH,
+            &BENCH_PEERS,
+            &generate::COMMAND,
+        ]
+    }
+
+    fn words(line: &str) -> Vec<String> {
+        line.split_whitespace().map(String::from).collect()
+    }
+
+    #[test]
+    fn every_subcommand_is_listed_and_its_help_names_every_option_and_argument() {
+        for command in commands() {
+            let first = command.name.split(' ').next().unwrap_or_default();
+            assert!(
+                COMMANDS.iter().any(|(n, _)| *n == first),
+                "{}",
+                command.name
+            );
+            let Err(Stop::Help(text)) = command.parse(&words("--help")) else {
+                panic!("{}: --help", command.name);
+            };
+            assert!(text.starts_with(&format!("usage: cargo xtask {}", command.name)));
+            for o in command.options {
+                assert!(
+                    text.contains(&format!("--{}", o.name)),
+                    "{}: --{}",
+                    command.name,
+                    o.name
+                );
+                for c in o.choices {
+                    assert!(text.contains(c), "{}: --{} {c}", command.name, o.name);
+                }
             }
-        },
-        Some("sample") => sample::main(&args[1..]),
-        Some("stress") => i32::from(stress::run(&args[1..]) != std::process::ExitCode::SUCCESS),
-        Some("bench") => bench::main(&args[1..]),
-        Some("generate") => generate::main(&args[1..]),
-        _ => {
-            eprintln!("{USAGE}");
-            2
+            for a in command.args {
+                assert!(
+                    text.contains(&format!("<{}>", a.name)),
+                    "{}: {}",
+                    command.name,
+                    a.name
+                );
+            }
         }
-    };
-    std::process::exit(code);
+        assert!(help().contains("validate") && help().contains("generate"));
+    }
+
+    #[test]
+    fn unknown_options_of_every_subcommand_are_bad_input_with_a_suggestion() {
+        for (command, typo, meant) in [
+            (&validate::COMMAND, "--quik", "--quick"),
+            (&validate::COMMAND, "--seeds", "--seed"),
+            (&stress::COMMAND, "--thread", "--threads"),
+            (&BENCH, "--replicate", "--replicates"),
+            (&BENCH_PEERS, "--no-runs", "--no-run"),
+            (&generate::COMMAND, "--quick", ""),
+        ] {
+            let Err(stop) = command.parse(&words(&format!("{typo} 1"))) else {
+                panic!("{}: {typo} is not an option", command.name);
+            };
+            assert_eq!(stop.exit_code(), cli::BAD_INPUT);
+            let Stop::Bad(message) = stop else { panic!() };
+            assert!(
+                message.contains(&format!("unknown option `{typo}`")),
+                "{message}"
+            );
+            if !meant.is_empty() {
+                assert!(
+                    message.contains(&format!("did you mean `{meant}`?")),
+                    "{message}"
+                );
+            }
+        }
+        let Err(Stop::Bad(m)) = stress::COMMAND.parse(&words("--only sweeps")) else {
+            panic!()
+        };
+        assert!(m.contains("did you mean `sweep`?"), "{m}");
+    }
+
+    #[test]
+    fn unknown_subcommands_and_bad_values_exit_2() {
+        assert_eq!(run(&words("validat")), cli::BAD_INPUT);
+        assert_eq!(run(&[]), cli::BAD_INPUT);
+        assert_eq!(run(&words("validate --samples 10")), cli::BAD_INPUT);
+        assert_eq!(run(&words("validate --seed x")), cli::BAD_INPUT);
+        assert_eq!(run(&words("stress --threads 0")), cli::BAD_INPUT);
+        assert_eq!(run(&words("stress --only nothing")), cli::BAD_INPUT);
+        assert_eq!(run(&words("bench --max-log2")), cli::BAD_INPUT);
+        assert_eq!(run(&words("bench --peers --bogus")), cli::BAD_INPUT);
+        assert_eq!(run(&words("generate sobol")), cli::BAD_INPUT);
+        assert_eq!(run(&words("sample --list extra")), cli::BAD_INPUT);
+        assert_eq!(run(&words("help stress")), cli::SUCCESS);
+        assert_eq!(run(&words("stress --help")), cli::SUCCESS);
+    }
+
+    #[test]
+    fn bench_gets_its_words_in_order_with_values_split() {
+        assert_eq!(
+            normalized(&words("--seed=4 --quick --out=a=b")),
+            words("--seed 4 --quick --out a=b")
+        );
+        assert_eq!(
+            normalized(&words("--only rng,alias --peers --no-run")),
+            words("--only rng,alias --peers --no-run")
+        );
+    }
 }

@@ -179,8 +179,11 @@ pub fn build_seeded<F: CliFloat>(
                 .iter()
                 .map(|p| format!("--{}", p.name))
                 .collect();
+            let hint = crate::cli::closest(key, entry.params.iter().map(|p| p.name))
+                .map(|c| format!(": did you mean `--{c}`?"))
+                .unwrap_or_default();
             return Err(format!(
-                "sampler `{name}` takes no parameter --{key} (it takes: {})",
+                "sampler `{name}` takes no parameter --{key}{hint} (it takes: {})",
                 if takes.is_empty() {
                     "none".to_string()
                 } else {

@@ -9,6 +9,7 @@
 //! form (`{:?}`), so that parsing a value back gives the same bits.
 
 use crate::catalogue::ENTRIES;
+use crate::cli::{self, Arg, Command, Stop, choice, flag, option};
 use crate::registry::{CliFloat, Params, build_seeded, list_line};
 use mc_validate::erased::Point;
 use std::io::{BufRead, Write};
@@ -26,61 +27,105 @@ struct Options {
     pdf: bool,
 }
 
-fn parse(args: &[String]) -> Result<Option<Options>, String> {
-    if args.iter().any(|a| a == "--list") {
+/// The command line of `cargo xtask sample`.
+pub const COMMAND: Command = Command {
+    name: "sample",
+    about: "Samples of any sampler of the catalogue for outside tools: one sample per line, \
+values separated by one space, floats in shortest round-trip form. `sample <SAMPLER> --help` \
+also lists that sampler's parameters.",
+    args: &[Arg {
+        name: "SAMPLER",
+        required: false,
+        choices: &[],
+        help: "a sampler's name (`--list` shows every one with its parameters)",
+    }],
+    options: &[
+        flag("list", "every sampler with its parameters, one per line"),
+        choice(
+            "precision",
+            "P",
+            &["f32", "f64"],
+            "the float type (default f64)",
+        ),
+        option("n", "N", "the number of samples (default 10)"),
+        option(
+            "seed",
+            "S",
+            "the PCG32 seed of the uniforms, or of a randomized point set (default 0)",
+        ),
+        flag(
+            "u-from-stdin",
+            "map the uniforms given on stdin, one sample's per line",
+        ),
+        flag("pdf", "append the pdf of each sample"),
+    ],
+    free_options: Some("a parameter of the sampler (see `--list`)"),
+};
+
+fn parse(args: &[String]) -> Result<Option<Options>, Stop> {
+    let p = match COMMAND.parse(args) {
+        Err(Stop::Help(mut text)) => {
+            // `sample <SAMPLER> --help`: that sampler's parameters too.
+            if let Some(entry) = args
+                .first()
+                .and_then(|name| crate::catalogue::find(name).ok())
+            {
+                text.push_str(&format!(
+                    "\nParameters of `{}`: {}\n",
+                    entry.name,
+                    list_line(entry)
+                ));
+            }
+            return Err(Stop::Help(text));
+        }
+        other => other?,
+    };
+    if p.flag("list") {
         if args.len() != 1 {
-            return Err("--list takes no other argument".into());
+            return Err(p.bad("--list takes no other argument"));
         }
         return Ok(None);
     }
-    let mut it = args.iter();
-    let sampler = match it.next() {
-        Some(s) if !s.starts_with("--") => s.clone(),
-        _ => return Err("usage: cargo xtask sample <SAMPLER> [--PARAM VALUE]... | --list".into()),
+    let Some(sampler) = p.args.first().cloned() else {
+        return Err(p.bad("missing <SAMPLER> (or --list)"));
     };
-    let mut o = Options {
-        sampler,
-        params: Params::new(),
-        precision: "f64".into(),
-        n: None,
-        seed: 0,
-        from_stdin: false,
-        pdf: false,
-    };
-    while let Some(a) = it.next() {
-        let Some(name) = a.strip_prefix("--") else {
-            return Err(format!("unexpected argument `{a}`"));
-        };
-        match name {
-            "u-from-stdin" => o.from_stdin = true,
-            "pdf" => o.pdf = true,
-            _ => {
-                let value = it.next().ok_or_else(|| format!("--{name} needs a value"))?;
-                match name {
-                    "precision" => o.precision = value.clone(),
-                    "n" => {
-                        o.n = Some(
-                            value
-                                .parse()
-                                .map_err(|_| format!("--n: `{value}` is not a count"))?,
-                        );
-                    }
-                    "seed" => {
-                        o.seed = value
-                            .parse()
-                            .map_err(|_| format!("--seed: `{value}` is not a u64"))?
-                    }
-                    _ => {
-                        if o.params.insert(name.to_string(), value.clone()).is_some() {
-                            return Err(format!("--{name} given twice"));
-                        }
-                    }
+    let entry = crate::catalogue::find(&sampler).map_err(Stop::Bad)?;
+    for key in p.free.keys() {
+        if !entry.params.iter().any(|q| q.name == key) {
+            let known = entry
+                .params
+                .iter()
+                .map(|q| q.name)
+                .chain(COMMAND.options.iter().map(|o| o.name));
+            let hint = cli::closest(key, known)
+                .map(|c| format!(": did you mean `--{c}`?"))
+                .unwrap_or_default();
+            let takes: Vec<String> = entry
+                .params
+                .iter()
+                .map(|q| format!("--{}", q.name))
+                .collect();
+            return Err(p.bad(format!(
+                "sampler `{sampler}` takes no parameter --{key}{hint} (it takes: {})",
+                if takes.is_empty() {
+                    "none".to_string()
+                } else {
+                    takes.join(", ")
                 }
-            }
+            )));
         }
     }
+    let o = Options {
+        sampler,
+        params: p.free.clone(),
+        precision: p.value("precision").unwrap_or("f64").to_string(),
+        n: p.parse("n", "a count", |_: &usize| true)?,
+        seed: p.parse("seed", "a u64", |_: &u64| true)?.unwrap_or(0),
+        from_stdin: p.flag("u-from-stdin"),
+        pdf: p.flag("pdf"),
+    };
     if o.from_stdin && o.n.is_some() {
-        return Err("--n and --u-from-stdin exclude each other (stdin decides the count)".into());
+        return Err(p.bad("--n and --u-from-stdin exclude each other (stdin decides the count)"));
     }
     Ok(Some(o))
 }
@@ -190,15 +235,16 @@ pub fn main(args: &[String]) -> i32 {
         Ok(None) => {
             for e in ENTRIES {
                 if writeln!(out, "{}", list_line(e)).is_err() {
-                    return 0;
+                    return cli::SUCCESS;
                 }
             }
-            return if out.flush().is_ok() { 0 } else { 1 };
+            return if out.flush().is_ok() {
+                cli::SUCCESS
+            } else {
+                cli::FAILED
+            };
         }
-        Err(e) => {
-            eprintln!("error: {e}");
-            return 2;
-        }
+        Err(stop) => return stop.report(),
     };
     let stdin = std::io::stdin();
     let mut input = stdin.lock();
@@ -210,16 +256,17 @@ pub fn main(args: &[String]) -> i32 {
         ))),
     };
     match result {
-        Ok(()) => 0,
+        Ok(()) => cli::SUCCESS,
         Err(Failure::Input(e)) => {
             let _ = out.flush();
             eprintln!("error: {e}");
-            2
+            cli::BAD_INPUT
         }
-        Err(Failure::Io(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => 0,
+        // A closed pipe (`| head`) is the reader's choice, not a failure.
+        Err(Failure::Io(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => cli::SUCCESS,
         Err(Failure::Io(e)) => {
             eprintln!("error: {e}");
-            1
+            cli::FAILED
         }
     }
 }

@@ -397,3 +397,49 @@ fn peers_table_from_fixture_estimates_reports_ratios_and_missing_ones() {
     assert!(err.starts_with("error: --only: no bench `nope`"), "{err}");
     let _ = std::fs::remove_dir_all(&root);
 }
+
+#[test]
+fn every_subcommand_has_help_and_unknown_names_get_a_suggestion() {
+    for command in ["validate", "sample", "stress", "bench", "generate"] {
+        let o = xtask(&[command, "--help"], None);
+        assert_eq!(o.status.code(), Some(0), "{command} --help");
+        let text = stdout(&o);
+        assert!(
+            text.starts_with(&format!("usage: cargo xtask {command}")) && text.contains("--help"),
+            "{command}: {text}"
+        );
+    }
+    let o = xtask(&["sample", "exponential", "--help"], None);
+    assert!(stdout(&o).contains("Parameters of `exponential`: exponential --rate"));
+    for (args, hint) in [
+        (&["validat"][..], "did you mean `validate`?"),
+        (&["stress", "--quik"], "did you mean `--quick`?"),
+        (&["stress", "--only", "kernel"], "did you mean `kernels`?"),
+        (
+            &["validate", "--sample", "1000"],
+            "did you mean `--samples`?",
+        ),
+        (
+            &["sample", "exponentail", "--rate", "1"],
+            "did you mean `exponential`?",
+        ),
+        (
+            &["sample", "exponential", "--rat", "1"],
+            "did you mean `--rate`?",
+        ),
+        (
+            &["sample", "exponential", "--rate", "1", "--presicion", "f32"],
+            "did you mean `--precision`?",
+        ),
+        (&["generate", "sobol"], "did you mean `sobol-directions`?"),
+    ] {
+        let o = xtask(args, None);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: `{err}`");
+        assert!(
+            err.starts_with("error: ") && err.contains(hint),
+            "{args:?}: `{err}`"
+        );
+    }
+}

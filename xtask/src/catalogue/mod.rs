@@ -407,18 +407,10 @@ pub fn find(name: &str) -> Result<&'static Entry, String> {
     if let Some(entry) = ENTRIES.iter().find(|e| e.name == name) {
         return Ok(entry);
     }
-    let closest = ENTRIES
-        .iter()
-        .map(|e| (crate::registry::edit_distance(e.name, name), e.name))
-        .min();
-    Err(match closest {
-        Some((distance, near)) if distance <= 3 => {
-            format!(
-                "unknown sampler `{name}`: did you mean `{near}`? (see `cargo xtask sample --list`)"
-            )
-        }
-        _ => format!("unknown sampler `{name}` (see `cargo xtask sample --list`)"),
-    })
+    Err(format!(
+        "unknown sampler `{name}`{} (see `cargo xtask sample --list`)",
+        crate::cli::suggestion(name, ENTRIES.iter().map(|e| e.name))
+    ))
 }
 
 /// The mutants of the newer families (the older ones are in [`crate::suite::mutants`]).

@@ -25,54 +25,61 @@ mod report;
 mod sweep;
 mod warps;
 
-use std::process::ExitCode;
 use std::time::Instant;
+
+use crate::cli::{self, Command, choice, flag, option};
 
 use report::Report;
 
-const USAGE: &str = "usage: cargo xtask stress [--quick] [--only sweep|warps|extreme|estimators|qmc|kernels] [--threads N]";
+/// The parts, in the order they run.
+const PARTS: &[&str] = &["sweep", "warps", "extreme", "estimators", "qmc", "kernels"];
 
-/// Runs the suite; `args` are the arguments after `stress`.
-pub fn run(args: &[String]) -> ExitCode {
-    let mut quick = false;
-    let mut only: Option<String> = None;
-    let mut threads = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1);
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--quick" => quick = true,
-            "--only" => match it.next() {
-                Some(v)
-                    if ["sweep", "warps", "extreme", "estimators", "qmc", "kernels"]
-                        .contains(&v.as_str()) =>
-                {
-                    only = Some(v.clone())
-                }
-                _ => {
-                    eprintln!("{USAGE}");
-                    return ExitCode::from(2);
-                }
-            },
-            "--threads" => match it
-                .next()
-                .and_then(|v| v.parse::<usize>().ok())
-                .filter(|&n| n >= 1)
-            {
-                Some(n) => threads = n,
-                None => {
-                    eprintln!("{USAGE}");
-                    return ExitCode::from(2);
-                }
-            },
-            _ => {
-                eprintln!("{USAGE}");
-                return ExitCode::from(2);
-            }
-        }
+/// The command line of `cargo xtask stress`.
+pub const COMMAND: Command = Command {
+    name: "stress",
+    about: "The numerical-stability stress suite: exhaustive f32 sweeps of the 1D samplers, \
+the 2D warps on a grid and the square's edges, extreme parameters, estimators, the radical \
+inverse near u64::MAX, the math kernels against a double-double reference. Prints a Markdown \
+table of every check's worst case; exit code 1 on any violation.",
+    args: &[],
+    options: &[
+        flag(
+            "quick",
+            "sampled sweeps instead of exhaustive ones (minutes, not hours)",
+        ),
+        choice("only", "PART", PARTS, "run one part"),
+        option(
+            "threads",
+            "N",
+            "threads of the parallel parts (≥ 1; default: every core)",
+        ),
+    ],
+    free_options: None,
+};
+
+/// `cargo xtask stress ARGS`: the exit code.
+pub fn main(args: &[String]) -> i32 {
+    let parsed = COMMAND.parse(args).and_then(|p| {
+        let threads = p.parse("threads", "a thread count ≥ 1", |&n: &usize| n >= 1)?;
+        Ok((p.flag("quick"), p.value("only").map(String::from), threads))
+    });
+    match parsed {
+        Ok((quick, only, threads)) => run(
+            quick,
+            only.as_deref(),
+            threads.unwrap_or_else(|| {
+                std::thread::available_parallelism()
+                    .map(|n| n.get())
+                    .unwrap_or(1)
+            }),
+        ),
+        Err(stop) => stop.report(),
     }
-    let wanted = |part: &str| only.as_deref().is_none_or(|o| o == part);
+}
+
+/// Runs the suite (every part, or `only` one); the exit code.
+pub fn run(quick: bool, only: Option<&str>, threads: usize) -> i32 {
+    let wanted = |part: &str| only.is_none_or(|o| o == part);
     let start = Instant::now();
     let mut report = Report::default();
     let mut timings = Vec::new();
@@ -114,8 +121,8 @@ pub fn run(args: &[String]) -> ExitCode {
         timing.join(", ")
     );
     if failed == 0 {
-        ExitCode::SUCCESS
+        cli::SUCCESS
     } else {
-        ExitCode::FAILURE
+        cli::FAILED
     }
 }
