@@ -1,6 +1,8 @@
 //! Shared test machinery: a deterministic hash generator, the catalogue of warps, integrators.
 #![allow(dead_code)]
 
+pub mod light;
+
 use mc_core::{Float, Sampler, Vector3};
 use mc_hemisphere::{
     CosineHemisphere, CosinePowerLobe, UniformCone, UniformHemisphere, UniformSphere,
