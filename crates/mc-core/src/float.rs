@@ -2,6 +2,7 @@ use core::fmt::{Debug, Display, LowerExp};
 use core::iter::Sum;
 use core::ops::{AddAssign, DivAssign, MulAssign, SubAssign};
 
+use crate::canonical::{Canonical, Precision};
 use crate::kernels;
 use crate::sealed::Sealed;
 use crate::vector::{Vector2, Vector3};
@@ -27,11 +28,13 @@ pub trait Float:
     + MulAssign
     + DivAssign
     + Sum
+    + Canonical
+    + Precision<Float = Self>
 {
     /// glam's 2-vector of this precision: `Vec2` for f32, `DVec2` for f64.
-    type Vec2: Vector2<Self>;
+    type Vec2: Vector2<Self> + Precision<Float = Self>;
     /// glam's 3-vector of this precision: `Vec3` for f32, `DVec3` for f64.
-    type Vec3: Vector3<Self>;
+    type Vec3: Vector3<Self> + Precision<Float = Self>;
 
     /// The type's name, `"f32"` or `"f64"`.
     const NAME: &'static str;

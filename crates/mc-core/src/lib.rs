@@ -10,6 +10,10 @@
 //! - Distances in ulps for tests: [`ulp`].
 //! - The interfaces the crates meet at: [`Sampler`] (uniforms → distribution, with pdf and
 //!   inverse) and [`UniformSource`] (where the uniforms come from).
+//! - What samplers share: [`Canonical`] and [`debug_assert_canonical!`] (debug builds check that
+//!   every `sample` gets a uniform in `[0, 1)`), [`Precision`] and [`sampler_methods!`] (every
+//!   sampler's methods callable without importing [`Sampler`], the precision inferred from the
+//!   argument).
 //!
 //! ```
 //! use mc_core::Float;
@@ -23,13 +27,16 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+mod canonical;
 mod float;
 pub mod kernels;
+mod methods;
 mod safe;
 mod sampler;
 pub mod ulp;
 mod vector;
 
+pub use canonical::{Canonical, Precision};
 pub use float::Float;
 pub use safe::{safe_acos, safe_asin, safe_sqrt};
 pub use sampler::{Sampler, SliceLengthMismatch, UniformSource};

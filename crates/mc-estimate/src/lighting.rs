@@ -368,6 +368,7 @@ impl<F: Float> SamplingStrategy<'_, F> {
     /// measure-zero `None`).
     #[inline]
     pub fn sample(&self, u: [F; 2]) -> Option<(F::Vec3, F)> {
+        mc_core::debug_assert_canonical!(u, "SamplingStrategy::sample");
         let (direction, pdf) = match self {
             Self::UniformHemisphere => UniformHemisphere.sample_with_pdf(u),
             Self::CosineHemisphere => CosineHemisphere.sample_with_pdf(u),

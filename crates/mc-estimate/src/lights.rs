@@ -4,7 +4,7 @@
 //!
 //! See [`Light`] for the frame every light is built in.
 
-use mc_core::{Float, Sampler, Vector2, Vector3};
+use mc_core::{Float, Vector2, Vector3};
 use mc_hemisphere::{
     ConcentricDisk, Frame, SphericalRectangle, SphericalTriangle, TriangleSurface, UniformCone,
 };
@@ -244,6 +244,7 @@ impl<F: Float> SphereLight<F> {
 impl<F: Float> Light<F> for SphereLight<F> {
     #[inline]
     fn sample(&self, u: [F; 2]) -> Option<LightSample<F>> {
+        mc_core::debug_assert_canonical!(u);
         let (local, pdf) = self.cone.sample_with_pdf(u);
         accept(self.frame.to_world(local), self.radiance, pdf)
     }
@@ -380,7 +381,8 @@ impl<F: Float> DiskLight<F> {
 
 impl<F: Float> Light<F> for DiskLight<F> {
     fn sample(&self, u: [F; 2]) -> Option<LightSample<F>> {
-        let d = <ConcentricDisk as Sampler<F>>::sample(&ConcentricDisk, u);
+        mc_core::debug_assert_canonical!(u);
+        let d = ConcentricDisk.sample(u);
         let x =
             self.centre + (self.frame.tangent * d.x() + self.frame.bitangent * d.y()) * self.radius;
         let distance = x.length();
@@ -413,10 +415,7 @@ impl<F: Float> Light<F> for DiskLight<F> {
         } else {
             local
         };
-        Some(<ConcentricDisk as Sampler<F>>::invert(
-            &ConcentricDisk,
-            local,
-        ))
+        Some(ConcentricDisk.invert(local))
     }
 }
 
@@ -523,6 +522,7 @@ impl<F: Float> RectangleLight<F> {
 
 impl<F: Float> Light<F> for RectangleLight<F> {
     fn sample(&self, u: [F; 2]) -> Option<LightSample<F>> {
+        mc_core::debug_assert_canonical!(u);
         match self.sampling {
             PolygonSampling::SolidAngle => {
                 let (w, pdf) = self.spherical.sample_with_pdf(u);
@@ -673,6 +673,7 @@ impl<F: Float> TriangleLight<F> {
 
 impl<F: Float> Light<F> for TriangleLight<F> {
     fn sample(&self, u: [F; 2]) -> Option<LightSample<F>> {
+        mc_core::debug_assert_canonical!(u);
         match self.sampling {
             PolygonSampling::SolidAngle => {
                 let (w, pdf) = self.spherical.sample_with_pdf(u);
@@ -733,7 +734,7 @@ pub use environment::EnvironmentLight;
 mod environment {
     use alloc::vec::Vec;
 
-    use mc_core::{Float, Sampler, Vector2, kernels};
+    use mc_core::{Float, Vector2, kernels};
     use mc_hemisphere::{LatLong, uv_to_solid_angle_pdf};
     use mc_inversion::{InversionError, PiecewiseConstant2D};
 
@@ -882,6 +883,7 @@ mod environment {
 
     impl<F: Float> Light<F> for EnvironmentLight<F> {
         fn sample(&self, u: [F; 2]) -> Option<LightSample<F>> {
+            mc_core::debug_assert_canonical!(u);
             let (point, pdf_uv) = self.table.sample_with_pdf(u);
             let uv = [point.x(), point.y()];
             let pdf = uv_to_solid_angle_pdf(pdf_uv, self.map.sin_theta(uv));
@@ -906,6 +908,59 @@ mod environment {
         fn invert(&self, direction: F::Vec3) -> Option<[F; 2]> {
             let uv = self.map.uv(direction);
             Some(self.table.invert(F::Vec2::new(uv[0], uv[1])))
+        }
+    }
+}
+
+/// Debug builds assert that every light's `sample` gets a canonical uniform: a coordinate at
+/// 1, NaN or negative panics, naming the light and the value (the area modes use `u` directly,
+/// with no warp of their own to check it); `−0` and `1 − ε` pass.
+#[cfg(all(test, debug_assertions))]
+mod canonical_uniforms {
+    use super::*;
+    use mc_core::glam::DVec3;
+
+    macro_rules! rejects {
+        ($($name:ident: $call:expr;)*) => {$(
+            #[test]
+            #[should_panic(expected = "is outside [0, 1)")]
+            fn $name() {
+                let _ = $call;
+            }
+        )*};
+    }
+
+    fn rectangle(sampling: PolygonSampling) -> RectangleLight<f64> {
+        let corner = DVec3::new(-0.5, -0.5, 1.0);
+        RectangleLight::new(corner, DVec3::X, DVec3::Y, 1.0, sampling).unwrap()
+    }
+
+    fn triangle(sampling: PolygonSampling) -> TriangleLight<f64> {
+        let (a, b, c) = (
+            DVec3::new(0.0, 0.0, 1.0),
+            DVec3::new(1.0, 0.0, 1.0),
+            DVec3::new(0.0, 1.0, 1.0),
+        );
+        TriangleLight::new(a, b, c, 1.0, sampling).unwrap()
+    }
+
+    rejects! {
+        sphere_at_one: SphereLight::<f64>::new(DVec3::Z, 0.01).unwrap().sample([1.0, 0.5]);
+        disk_at_nan: DiskLight::new(DVec3::Z, DVec3::Z, 0.5, 1.0f64).unwrap().sample([0.5, f64::NAN]);
+        rectangle_by_area_at_one: rectangle(PolygonSampling::Area).sample([1.0, 0.5]);
+        rectangle_by_solid_angle_below_zero: rectangle(PolygonSampling::SolidAngle).sample([-0.5, 0.5]);
+        triangle_by_area_at_nan: triangle(PolygonSampling::Area).sample([f64::NAN, 0.0]);
+        strategy_at_one: crate::SamplingStrategy::<f64>::CosineHemisphere.sample([0.5, 1.0]);
+    }
+
+    #[test]
+    fn negative_zero_and_the_largest_uniform_pass() {
+        for u in [-0.0, f64::ONE_MINUS_EPSILON] {
+            for v in [[u, 0.5], [0.5, u], [u, u]] {
+                let _ = rectangle(PolygonSampling::Area).sample(v);
+                let _ = triangle(PolygonSampling::SolidAngle).sample(v);
+                let _ = SphereLight::<f64>::new(DVec3::Z, 0.01).unwrap().sample(v);
+            }
         }
     }
 }

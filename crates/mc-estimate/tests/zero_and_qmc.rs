@@ -65,7 +65,13 @@ fn a_replicated_run_beyond_the_sobol_dimensions_fails_with_a_strict_source() {
     assert!((fallback.value - 0.5).abs() <= 1e-2);
 }
 
+/// Release builds only: debug builds assert that every `sample` gets a uniform in [0, 1), and
+/// the warp's assertion fires on the NaN first (a loud failure, which is the point there).
 #[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "feeds NaN uniforms on purpose, which debug builds assert against; run with --release"
+)]
 fn importance_sampling_turns_a_nan_uniform_into_a_non_finite_term() {
     let mut source = Sequence::strict(Sobol::new(SobolScramble::Owen, 3));
     source.start_sample(1 << 33);

@@ -132,6 +132,7 @@ impl<F: Float> Sampler<F> for ConcentricDisk {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec2 {
+        mc_core::debug_assert_canonical!(u);
         let p = concentric_sample(u);
         F::Vec2::new(p.x, p.y)
     }
@@ -149,7 +150,16 @@ impl<F: Float> Sampler<F> for ConcentricDisk {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec2, F) {
+        mc_core::debug_assert_canonical!(u);
         (self.sample(u), F::INV_PI)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[] Sampler<any F> for ConcentricDisk {
+        uniform: [F; 2],
+        point: F::Vec2,
+        measure: "area",
     }
 }
 
@@ -178,6 +188,7 @@ impl<F: Float> Sampler<F> for PolarDisk {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec2 {
+        mc_core::debug_assert_canonical!(u);
         let r = kernels::sqrt(u[0]);
         let (sin_phi, cos_phi) = kernels::sin_cos_turns(u[1]);
         F::Vec2::new(r * cos_phi, r * sin_phi)
@@ -199,6 +210,15 @@ impl<F: Float> Sampler<F> for PolarDisk {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec2, F) {
+        mc_core::debug_assert_canonical!(u);
         (self.sample(u), F::INV_PI)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[] Sampler<any F> for PolarDisk {
+        uniform: [F; 2],
+        point: F::Vec2,
+        measure: "area",
     }
 }

@@ -108,6 +108,7 @@ impl<F: Float> Sampler<F> for EqualAreaSphere {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         equal_area_sample(u)
     }
 
@@ -123,6 +124,15 @@ impl<F: Float> Sampler<F> for EqualAreaSphere {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         (equal_area_sample(u), F::INV_FOUR_PI)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[] Sampler<any F> for EqualAreaSphere {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }

@@ -51,6 +51,7 @@ impl<F: Float> Sampler<F> for UniformHemisphere {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         direction_from_one_minus_cos(u[0], u[1])
     }
 
@@ -70,7 +71,16 @@ impl<F: Float> Sampler<F> for UniformHemisphere {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         (self.sample(u), F::INV_TWO_PI)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[] Sampler<any F> for UniformHemisphere {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }
 
@@ -112,6 +122,7 @@ impl<F: Float> Sampler<F> for CosineHemisphere {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         let p = concentric_sample(u);
         let d = p.one_minus_r;
         let z = safe_sqrt(d * (F::TWO - d));
@@ -137,8 +148,17 @@ impl<F: Float> Sampler<F> for CosineHemisphere {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         let w = self.sample(u);
         (w, w.z() * F::INV_PI)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[] Sampler<any F> for CosineHemisphere {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }
 
@@ -221,6 +241,7 @@ impl<F: Float> Sampler<F> for CosinePowerLobe<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         self.sample_with_pdf(u).0
     }
 
@@ -251,11 +272,20 @@ impl<F: Float> Sampler<F> for CosinePowerLobe<F> {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         let t = kernels::ln_1p(-u[0]) / (self.exponent + F::ONE);
         let one_minus_cos = -kernels::exp_m1(t);
         let w = direction_from_one_minus_cos(one_minus_cos, u[1]);
         // cos θ from eᵗ rather than 1 − (1 − cos θ): the same within an ulp, and exact in ratio.
         let w = F::Vec3::new(w.x(), w.y(), kernels::exp(t));
         (w, self.normalization * kernels::exp(self.exponent * t))
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for CosinePowerLobe<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }

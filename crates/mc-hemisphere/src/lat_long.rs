@@ -180,6 +180,7 @@ impl<F: Float> Sampler<F> for LatLong<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         self.direction(u)
     }
 
@@ -196,9 +197,18 @@ impl<F: Float> Sampler<F> for LatLong<F> {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         (
             self.direction(u),
             uv_to_solid_angle_pdf(F::ONE, self.sin_theta(u)),
         )
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for LatLong<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }

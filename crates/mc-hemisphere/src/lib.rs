@@ -91,62 +91,70 @@ pub(crate) fn clamp_uniform<F: Float>(x: F) -> F {
     }
 }
 
-/// Inherent `sample`, `pdf`, `invert`, `sample_with_pdf` and `sample_slice` for the parameterless warps, generic over the
-/// vector type so that `CosineHemisphere.pdf(w)` infers the precision from `w` (the trait
-/// methods cannot: `F::Vec3` does not name `F`). They forward to the [`Sampler`] impls.
-macro_rules! inherent_forms {
-    ($warp:ty, $vector:ident, $assoc:ident, $measure:literal) => {
-        impl $warp {
-            #[doc = concat!("[`Sampler::sample`] for this warp.")]
-            #[inline]
-            pub fn sample<F: Float>(&self, u: [F; 2]) -> <F as Float>::$assoc {
-                <Self as Sampler<F>>::sample(self, u)
-            }
-            #[doc = concat!("[`Sampler::pdf`] for this warp, per unit ", $measure, "; the precision is inferred from the point's type.")]
-            #[inline]
-            pub fn pdf<F: Float, V: mc_core::$vector<F>>(&self, x: V) -> F {
-                <Self as Sampler<F>>::pdf(self, inherent_forms!(@convert $vector, x))
-            }
-            #[doc = concat!("[`Sampler::invert`] for this warp; the precision is inferred from the point's type.")]
-            #[inline]
-            pub fn invert<F: Float, V: mc_core::$vector<F>>(&self, x: V) -> [F; 2] {
-                <Self as Sampler<F>>::invert(self, inherent_forms!(@convert $vector, x))
-            }
-            #[doc = concat!("[`Sampler::sample_with_pdf`] for this warp.")]
-            #[inline]
-            pub fn sample_with_pdf<F: Float>(&self, u: [F; 2]) -> (<F as Float>::$assoc, F) {
-                <Self as Sampler<F>>::sample_with_pdf(self, u)
-            }
-            #[doc = concat!("[`Sampler::sample_slice`] for this warp: `out[i] = sample(uniforms[i])`.")]
-            ///
-            /// # Errors
-            /// [`mc_core::SliceLengthMismatch`] if the slices differ in length.
-            #[inline]
-            pub fn sample_slice<F: Float>(
-                &self,
-                uniforms: &[[F; 2]],
-                out: &mut [<F as Float>::$assoc],
-            ) -> Result<(), mc_core::SliceLengthMismatch> {
-                <Self as Sampler<F>>::sample_slice(self, uniforms, out)
-            }
-        }
-    };
-    (@convert Vector3, $x:ident) => {
-        <F::Vec3 as mc_core::Vector3<F>>::new($x.x(), $x.y(), $x.z())
-    };
-    (@convert Vector2, $x:ident) => {
-        <F::Vec2 as mc_core::Vector2<F>>::new($x.x(), $x.y())
-    };
-}
-
-inherent_forms!(UniformHemisphere, Vector3, Vec3, "solid angle");
-inherent_forms!(CosineHemisphere, Vector3, Vec3, "solid angle");
-inherent_forms!(UniformSphere, Vector3, Vec3, "solid angle");
-inherent_forms!(EqualAreaSphere, Vector3, Vec3, "solid angle");
-inherent_forms!(ConcentricDisk, Vector2, Vec2, "area");
-inherent_forms!(PolarDisk, Vector2, Vec2, "area");
-
 /// The README's example, compiled and run as a doctest.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
+
+/// Debug builds assert that every `sample` and `sample_with_pdf` gets a canonical uniform:
+/// a coordinate at 1, NaN or negative panics, naming the warp and the value; `−0` (which equals
+/// 0) and `1 − ε` pass.
+#[cfg(all(test, debug_assertions))]
+mod canonical_uniforms {
+    use super::*;
+    use mc_core::glam::{DVec3, Vec3};
+
+    macro_rules! rejects {
+        ($($name:ident: $call:expr;)*) => {$(
+            #[test]
+            #[should_panic(expected = "is outside [0, 1)")]
+            fn $name() {
+                let _ = $call;
+            }
+        )*};
+    }
+
+    fn triangle() -> SphericalTriangle<f64> {
+        SphericalTriangle::new(
+            DVec3::new(1.0, 0.0, 1.0),
+            DVec3::new(0.0, 1.0, 1.0),
+            DVec3::Z,
+        )
+        .unwrap()
+    }
+
+    rejects! {
+        cosine_at_one: CosineHemisphere.sample([1.0f64, 0.5]);
+        uniform_sphere_at_nan: UniformSphere.sample_with_pdf([0.5f32, f32::NAN]);
+        equal_area_below_zero: EqualAreaSphere.sample([-0.25f64, 0.5]);
+        concentric_disk_at_one: ConcentricDisk.sample([0.5f32, 1.0]);
+        uniform_triangle_at_nan: UniformTriangle.sample([f64::NAN, 0.0]);
+        cone_at_one: UniformCone::<f64>::new(0.5).unwrap().sample([1.0, 1.0]);
+        power_lobe_below_zero: CosinePowerLobe::<f32>::new(10.0).unwrap().sample_with_pdf([-1.0, 0.0]);
+        spherical_triangle_at_one: triangle().sample([1.0, 0.0]);
+        spherical_rectangle_at_nan: SphericalRectangle::new(
+            Vec3::new(-0.5, -0.5, 1.0),
+            Vec3::X,
+            Vec3::Y
+        )
+        .unwrap()
+        .sample_with_pdf([0.5, f32::NAN]);
+        lat_long_at_one: LatLong::<f64>::z_up().sample([0.5, 1.0]);
+        triangle_surface_at_one: TriangleSurface::new(DVec3::ZERO, DVec3::X, DVec3::Y)
+            .unwrap()
+            .sample([1.0, 0.5]);
+    }
+
+    #[test]
+    fn negative_zero_and_the_largest_uniform_pass() {
+        for u in [-0.0, f64::ONE_MINUS_EPSILON] {
+            for v in [[u, 0.5], [0.5, u], [u, u]] {
+                let _ = CosineHemisphere.sample_with_pdf(v);
+                let _ = ConcentricDisk.sample(v);
+                let _ = UniformTriangle.sample(v);
+                let _ = triangle().sample(v);
+                let _ = LatLong::<f64>::z_up().sample_with_pdf(v);
+            }
+        }
+    }
+}

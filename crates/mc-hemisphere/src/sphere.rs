@@ -35,6 +35,7 @@ impl<F: Float> Sampler<F> for UniformSphere {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         direction_from_one_minus_cos(F::TWO * u[0], u[1])
     }
 
@@ -53,7 +54,16 @@ impl<F: Float> Sampler<F> for UniformSphere {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         (self.sample(u), F::INV_FOUR_PI)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[] Sampler<any F> for UniformSphere {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }
 
@@ -203,6 +213,7 @@ impl<F: Float> Sampler<F> for UniformCone<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         direction_from_one_minus_cos(u[0] * self.one_minus_cos_theta_max, u[1])
     }
 
@@ -225,6 +236,15 @@ impl<F: Float> Sampler<F> for UniformCone<F> {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         (self.sample(u), self.density)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for UniformCone<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }

@@ -396,6 +396,7 @@ impl<F: Float> Sampler<F> for SphericalRectangle<F> {
     type Point = F::Vec3;
 
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         let (x0, y0, h) = (self.x0, self.y0, self.h);
         let (x1, y1) = (x0 + self.wx, y0 + self.wy);
         // Step 1: the x whose sub-rectangle [x₀, x] has solid angle u₀Ω.
@@ -498,6 +499,15 @@ impl<F: Float> Sampler<F> for SphericalRectangle<F> {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         (self.sample(u), self.density)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for SphericalRectangle<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }

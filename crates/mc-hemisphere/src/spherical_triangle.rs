@@ -270,6 +270,7 @@ impl<F: Float> Sampler<F> for SphericalTriangle<F> {
     type Point = F::Vec3;
 
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         let b = self.vertices[1];
         let c_prime = self.arc_point(self.chord_parameter(u[0]));
         let e = c_prime - b;
@@ -330,6 +331,15 @@ impl<F: Float> Sampler<F> for SphericalTriangle<F> {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         (self.sample(u), self.density)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for SphericalTriangle<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }

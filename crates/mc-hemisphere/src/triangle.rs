@@ -96,6 +96,7 @@ impl<F: Float> Sampler<F> for UniformTriangle {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> [F; 3] {
+        mc_core::debug_assert_canonical!(u);
         heitz_sample(u)
     }
 
@@ -111,7 +112,16 @@ impl<F: Float> Sampler<F> for UniformTriangle {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> ([F; 3], F) {
+        mc_core::debug_assert_canonical!(u);
         (heitz_sample(u), F::TWO)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[] Sampler<any F> for UniformTriangle {
+        uniform: [F; 2],
+        point: [F; 3],
+        measure: "area in the (b₀, b₁) plane",
     }
 }
 
@@ -245,6 +255,7 @@ impl<F: Float> Sampler<F> for TriangleSurface<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         self.point(heitz_sample(u))
     }
 
@@ -266,6 +277,15 @@ impl<F: Float> Sampler<F> for TriangleSurface<F> {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         (self.sample(u), self.density)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for TriangleSurface<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "area",
     }
 }

@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use mc_core::{Float, Sampler, Vector3};
+use mc_core::{Float, Vector3};
 use mc_hemisphere::{
     CosinePowerLobe, UniformCone, UniformHemisphere, UniformSphere, WarpError, one_minus_cos_theta,
     sin_theta,
@@ -31,8 +31,9 @@ fn poles<F: Float>() {
         // Sphere, south pole: u₀' = 1 − δ.
         let topf = F::ONE - u0f;
         let top = topf.into_f64();
-        let w = UniformSphere.sample([topf, F::from_f64(0.1)]);
+        // (1 − δ rounds to 1 for tiny δ: no uniform there, so nothing to sample.)
         let e2 = if topf < F::ONE {
+            let w = UniformSphere.sample([topf, F::from_f64(0.1)]);
             rel_eps(sin_theta(w), 2.0 * (top * (1.0 - top)).sqrt())
         } else {
             0.0

@@ -272,6 +272,7 @@ fn build<F: Float>(
 impl<F: Float> DiscreteSampler<F> for AliasTable<F> {
     #[inline]
     fn sample_discrete(&self, u: F) -> DiscreteSample<F> {
+        mc_core::debug_assert_canonical!(u);
         let (j, position) = self.locate(u);
         let slot = self.slots[j];
         let threshold = threshold_of(slot);
@@ -309,6 +310,7 @@ impl<F: Float> Sampler<F> for AliasTable<F> {
     /// The index alone: integer arithmetic on one 8-byte slot, no division.
     #[inline]
     fn sample(&self, u: F) -> usize {
+        mc_core::debug_assert_canonical!(u);
         self.index_of(u)
     }
 
@@ -354,9 +356,18 @@ impl<F: Float> Sampler<F> for AliasTable<F> {
     fn sample_slice(&self, uniforms: &[F], out: &mut [usize]) -> Result<(), SliceLengthMismatch> {
         SliceLengthMismatch::check(uniforms.len(), out.len())?;
         for (x, &u) in out.iter_mut().zip(uniforms) {
+            mc_core::debug_assert_canonical!(u);
             *x = self.index_of(u);
         }
         Ok(())
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for AliasTable<F> {
+        uniform: F,
+        point: usize,
+        measure: "counting measure (the probability of the index)",
     }
 }
 

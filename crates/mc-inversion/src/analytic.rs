@@ -123,6 +123,7 @@ impl<F: Float> Sampler<F> for Exponential<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         if F::MANTISSA_DIGITS <= 24 {
             F::from_f64(-kernels::ln_1p_wide(-u) * self.inverse_rate)
         } else {
@@ -142,6 +143,15 @@ impl<F: Float> Sampler<F> for Exponential<F> {
     #[inline]
     fn invert(&self, x: F) -> F {
         self.cdf(x).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for Exponential<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 
@@ -283,6 +293,7 @@ impl<F: Float> Sampler<F> for TruncatedExponential<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         let u = u.into_f64();
         let x = if self.k < SERIES_BELOW {
             self.max * u * (1.0 - 0.5 * self.k * (1.0 - u))
@@ -314,6 +325,15 @@ impl<F: Float> Sampler<F> for TruncatedExponential<F> {
             1.0,
         )))
         .clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for TruncatedExponential<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 
@@ -417,6 +437,7 @@ impl<F: Float> Sampler<F> for Linear<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         let x = F::from_f64(math::invert_linear(u.into_f64(), self.a, self.b));
         if x < self.lowest {
             self.lowest
@@ -439,6 +460,15 @@ impl<F: Float> Sampler<F> for Linear<F> {
     #[inline]
     fn invert(&self, x: F) -> F {
         self.cdf(x).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for Linear<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 
@@ -533,6 +563,7 @@ impl<F: Float> Sampler<F> for Tent<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         let u = u.into_f64();
         let r = self.radius;
         let x = if u < 0.5 {
@@ -565,6 +596,15 @@ impl<F: Float> Sampler<F> for Tent<F> {
     #[inline]
     fn invert(&self, x: F) -> F {
         self.cdf(x).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for Tent<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 

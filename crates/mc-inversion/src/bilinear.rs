@@ -178,6 +178,7 @@ impl<F: Float> Sampler<F> for Bilinear<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec2 {
+        mc_core::debug_assert_canonical!(u);
         let (a, b) = self.marginal_ends();
         let y = F::from_f64(invert_linear(u[1].into_f64(), a, b));
         // The density along y = const is positive somewhere iff it is at x = ½ (its mean):
@@ -219,5 +220,13 @@ impl<F: Float> Sampler<F> for Bilinear<F> {
         let (a, b) = self.conditional(y);
         let u0 = if a + b > 0.0 { linear_cdf(x, a, b) } else { x };
         [to_uniform(u0), to_uniform(u1)]
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for Bilinear<F> {
+        uniform: [F; 2],
+        point: F::Vec2,
+        measure: "area",
     }
 }

@@ -245,6 +245,7 @@ impl<F: Float> Sampler<F> for IrregularPiecewiseLinear1D<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         let (i, r) = self.cdf.find(u.into_f64());
         let t = invert_linear(r, self.nodes[i], self.nodes[i + 1]);
         self.settle(self.point(i, t), i)
@@ -268,6 +269,15 @@ impl<F: Float> Sampler<F> for IrregularPiecewiseLinear1D<F> {
             return F::nan();
         }
         F::from_f64(below_one(self.cdf64(x))).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for IrregularPiecewiseLinear1D<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 

@@ -197,3 +197,68 @@ pub trait DiscreteSampler<F: Float> {
         self.len() == 0
     }
 }
+
+/// Debug builds assert that every `sample` (and `sample_with_pdf`, `sample_slice`,
+/// `sample_discrete`) gets a canonical uniform: `u = 1`, NaN or a negative `u` panics, naming
+/// the sampler and the value; `−0` (which equals 0) and `1 − ε` pass. Release builds keep the
+/// documented clamp instead (tested in `tests/continuous.rs` and `tests/discrete.rs`).
+#[cfg(all(test, debug_assertions, feature = "alloc"))]
+mod canonical_uniforms {
+    use super::*;
+    use alloc::vec;
+
+    macro_rules! rejects {
+        ($($name:ident: $call:expr;)*) => {$(
+            #[test]
+            #[should_panic(expected = "is outside [0, 1)")]
+            fn $name() {
+                let _ = $call;
+            }
+        )*};
+    }
+
+    fn table<F: Float>() -> PiecewiseConstant1D<F> {
+        PiecewiseConstant1D::new(&[F::ZERO, F::ONE, F::ZERO], F::ZERO, F::from_f64(3.0)).unwrap()
+    }
+
+    fn alias<F: Float>() -> AliasTable<F> {
+        AliasTable::new(&[F::ZERO, F::ONE, F::TWO]).unwrap()
+    }
+
+    rejects! {
+        exponential_at_one: Exponential::<f64>::new(1.0).unwrap().sample(1.0);
+        exponential_at_nan: Exponential::<f32>::new(1.0).unwrap().sample(f32::NAN);
+        standard_normal_at_one: StandardNormal.sample(1.0f64);
+        normal_below_zero: Normal::<f32>::new(0.0, 1.0).unwrap().sample(-0.25);
+        linear_at_one: Linear::<f64>::new(0.0, 1.0).unwrap().sample_with_pdf(1.0);
+        table_at_one: table::<f64>().sample(1.0);
+        table_at_minus_one: table::<f32>().sample_with_pdf(-1.0);
+        table_discrete_at_nan: table::<f64>().sample_discrete(f64::NAN);
+        piecewise_linear_at_one: PiecewiseLinear1D::<f64>::new(&[0.0, 1.0, 0.0], 0.0, 1.0)
+            .unwrap()
+            .sample(1.0);
+        alias_at_one: alias::<f32>().sample(1.0);
+        alias_discrete_at_nan: alias::<f64>().sample_discrete(f64::NAN);
+        alias_slice_with_one: alias::<f64>().sample_slice(&[0.5, 1.0], &mut [0; 2]);
+        table_2d_at_one: PiecewiseConstant2D::<f64>::new(&[1.0; 4], 2, 2, [0.0; 2], [1.0; 2])
+            .unwrap()
+            .sample([0.5, 1.0]);
+        bilinear_at_nan: Bilinear::<f32>::new([1.0, 2.0, 3.0, 4.0]).unwrap().sample([f32::NAN, 0.5]);
+    }
+
+    #[test]
+    fn negative_zero_and_the_largest_uniform_pass() {
+        for u in [-0.0, f64::ONE_MINUS_EPSILON] {
+            let _ = Exponential::<f64>::new(1.0).unwrap().sample(u);
+            let _ = StandardNormal.sample(u);
+            let _ = table::<f64>().sample_with_pdf(u);
+            let _ = table::<f64>().sample_discrete(u);
+            let _ = alias::<f64>().sample_discrete(u);
+            let mut out = vec![0; 1];
+            alias::<f64>().sample_slice(&[u], &mut out).unwrap();
+            let _ = Bilinear::<f64>::new([1.0, 2.0, 3.0, 4.0])
+                .unwrap()
+                .sample([u, u]);
+        }
+    }
+}

@@ -165,6 +165,7 @@ impl<F: Float> Sampler<F> for Logistic<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         let u = u.into_f64();
         let q = u - 0.5;
         // Exact: 1 − u for u ≥ ½; for u < ½, u is the smaller.
@@ -195,6 +196,15 @@ impl<F: Float> Sampler<F> for Logistic<F> {
     #[inline]
     fn invert(&self, x: F) -> F {
         self.cdf(x).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for Logistic<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 
@@ -333,6 +343,7 @@ impl<F: Float> Sampler<F> for TrimmedLogistic<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         let u = u.into_f64();
         let lower = self.below + u * self.mass;
         let upper = self.above + (1.0 - u) * self.mass;
@@ -353,6 +364,15 @@ impl<F: Float> Sampler<F> for TrimmedLogistic<F> {
     #[inline]
     fn invert(&self, x: F) -> F {
         self.cdf(x).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for TrimmedLogistic<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 

@@ -362,6 +362,7 @@ impl<F: Float> Sampler<F> for StandardNormal {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         F::from_f64(standard_quantile(
             u.into_f64(),
             smallest_uniform::<F>(),
@@ -377,6 +378,15 @@ impl<F: Float> Sampler<F> for StandardNormal {
     #[inline]
     fn invert(&self, x: F) -> F {
         ContinuousSampler::<F>::cdf(self, x).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[] Sampler<any F> for StandardNormal {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 
@@ -533,6 +543,7 @@ impl<F: Float> Sampler<F> for Normal<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         let z = standard_quantile(
             u.into_f64(),
             smallest_uniform::<F>(),
@@ -549,6 +560,15 @@ impl<F: Float> Sampler<F> for Normal<F> {
     #[inline]
     fn invert(&self, x: F) -> F {
         self.cdf(x).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for Normal<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 
@@ -733,6 +753,7 @@ impl<F: Float> Sampler<F> for LogNormal<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         let z = standard_quantile(
             u.into_f64(),
             smallest_uniform::<F>(),
@@ -754,6 +775,15 @@ impl<F: Float> Sampler<F> for LogNormal<F> {
     #[inline]
     fn invert(&self, x: F) -> F {
         self.cdf(x).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for LogNormal<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 

@@ -123,6 +123,7 @@ impl<F: Float> Sampler<F> for PiecewiseConstant1D<F> {
 
     #[inline]
     fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
         self.sample_with_pdf(u).0
     }
 
@@ -148,9 +149,19 @@ impl<F: Float> Sampler<F> for PiecewiseConstant1D<F> {
     /// The sample and its bin's density, with no second lookup.
     #[inline]
     fn sample_with_pdf(&self, u: F) -> (F, F) {
+        mc_core::debug_assert_canonical!(u);
         let (bin, t) = self.cdf.find(u.into_f64());
         let x = self.grid.settle(self.grid.point(bin, t), bin);
         (x, self.density[bin])
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for PiecewiseConstant1D<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
     }
 }
 
@@ -173,6 +184,7 @@ impl<F: Float> ContinuousSampler<F> for PiecewiseConstant1D<F> {
 impl<F: Float> DiscreteSampler<F> for PiecewiseConstant1D<F> {
     #[inline]
     fn sample_discrete(&self, u: F) -> DiscreteSample<F> {
+        mc_core::debug_assert_canonical!(u);
         let (index, t) = self.cdf.find(u.into_f64());
         DiscreteSample {
             index,
@@ -354,6 +366,7 @@ impl<F: Float> Sampler<F> for PiecewiseConstant2D<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec2 {
+        mc_core::debug_assert_canonical!(u);
         self.sample_with_pdf(u).0
     }
 
@@ -385,6 +398,7 @@ impl<F: Float> Sampler<F> for PiecewiseConstant2D<F> {
     /// The sample and its cell's density, with no second lookup.
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec2, F) {
+        mc_core::debug_assert_canonical!(u);
         let (row, ty) = self.marginal.find(u[1].into_f64());
         let (column, tx) = self.conditional[row].find(u[0].into_f64());
         let x: F = self.grid_x.settle(self.grid_x.point(column, tx), column);
@@ -393,5 +407,13 @@ impl<F: Float> Sampler<F> for PiecewiseConstant2D<F> {
             F::Vec2::new(x, y),
             self.density[row * self.grid_x.n + column],
         )
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for PiecewiseConstant2D<F> {
+        uniform: [F; 2],
+        point: F::Vec2,
+        measure: "area",
     }
 }

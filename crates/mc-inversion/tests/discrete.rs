@@ -3,7 +3,7 @@
 mod common;
 
 use common::uniform_grid;
-use mc_core::{Float, Sampler, Vector2};
+use mc_core::{Float, Vector2};
 use mc_inversion::{AliasTable, DiscreteSampler, PiecewiseConstant1D, PiecewiseConstant2D};
 use proptest::prelude::*;
 
@@ -298,7 +298,12 @@ fn alias_index_paths<F: Float>() {
         let w: Vec<f64> = w.iter().map(|&x| F::from_f64(x).into_f64()).collect();
         let table = AliasTable::<F>::new(&weights::<F>(&w)).unwrap();
         let mut us = uniform_grid::<F>();
-        us.extend([F::ZERO, F::ONE_MINUS_EPSILON, F::ONE, F::nan(), -F::ONE]);
+        us.extend([F::ZERO, F::ONE_MINUS_EPSILON]);
+        if !cfg!(debug_assertions) {
+            // Outside [0, 1) on purpose: the index path saturates. Debug builds assert that
+            // every `sample` gets a uniform in [0, 1), so these run in release only.
+            us.extend([F::ONE, F::nan(), -F::ONE]);
+        }
         let mut out = vec![usize::MAX; us.len()];
         table.sample_slice(&us, &mut out).unwrap();
         for (&u, &index) in us.iter().zip(&out) {

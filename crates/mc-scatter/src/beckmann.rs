@@ -370,6 +370,7 @@ impl<F: Float> Sampler<F> for BeckmannVisibleNormals<F> {
     type Point = F::Vec3;
 
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         let u0 = u[0].into_f64();
         let u1 = u[1].into_f64();
         let along = self.sample_slope_along(u0);
@@ -420,6 +421,14 @@ impl<F: Float> Sampler<F> for BeckmannVisibleNormals<F> {
             clamp_uniform(F::from_f64(u0)),
             clamp_uniform(F::from_f64(u1)),
         ]
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for BeckmannVisibleNormals<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle of the normal m",
     }
 }
 

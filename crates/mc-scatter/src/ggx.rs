@@ -255,6 +255,7 @@ impl<F: Float> Sampler<F> for GgxVisibleNormals<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         let ws = self.stretched;
         let d = u[0] * self.cap_height;
         let sin_theta = safe_sqrt(d * (F::TWO - d));
@@ -312,6 +313,14 @@ impl<F: Float> Sampler<F> for GgxVisibleNormals<F> {
             F::ONE - h.z() / self.cap_height
         };
         [clamp_uniform(u0), azimuth_uniform::<F>(c)]
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for GgxVisibleNormals<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle of the normal m",
     }
 }
 

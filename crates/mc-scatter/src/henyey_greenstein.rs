@@ -161,6 +161,7 @@ impl<F: Float> Sampler<F> for HenyeyGreenstein<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         let (d, _) = self.map(u[0]);
         self.direction(d, u[1])
     }
@@ -182,10 +183,19 @@ impl<F: Float> Sampler<F> for HenyeyGreenstein<F> {
     /// The density from the map's own denominator: den³/(4π(1 − g²)²).
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         let (d, denominator) = self.map(u[0]);
         (
             self.direction(d, u[1]),
             self.map_scale * denominator * denominator * denominator,
         )
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for HenyeyGreenstein<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }

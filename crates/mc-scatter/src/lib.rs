@@ -96,3 +96,61 @@ pub const MAX_KAPPA: f64 = 1e10;
 /// How far an incident direction's squared length may be from 1: |‖ωo‖² − 1| ≤ 10⁻⁴. The
 /// direction is used as given, not renormalized.
 pub const UNIT_LENGTH_TOLERANCE: f64 = 1e-4;
+
+/// Debug builds assert that every `sample` and `sample_with_pdf` gets a canonical uniform:
+/// a coordinate at 1, NaN or negative panics, naming the lobe and the value; `−0` (which equals
+/// 0) and `1 − ε` pass.
+#[cfg(all(test, debug_assertions))]
+mod canonical_uniforms {
+    use super::*;
+    use mc_core::glam::{DVec3, Vec3};
+
+    macro_rules! rejects {
+        ($($name:ident: $call:expr;)*) => {$(
+            #[test]
+            #[should_panic(expected = "is outside [0, 1)")]
+            fn $name() {
+                let _ = $call;
+            }
+        )*};
+    }
+
+    fn wo() -> DVec3 {
+        DVec3::new(0.6, 0.0, 0.8)
+    }
+
+    rejects! {
+        ggx_normals_at_one: Ggx::<f64>::isotropic(0.3).unwrap().visible_normals(wo()).unwrap()
+            .sample([1.0, 0.5]);
+        ggx_reflection_at_nan: Ggx::<f64>::isotropic(0.3).unwrap().reflection(wo()).unwrap()
+            .sample_with_pdf([0.5, f64::NAN]);
+        beckmann_normals_below_zero: Beckmann::<f32>::isotropic(0.3).unwrap()
+            .visible_normals(Vec3::Z).unwrap()
+            .sample([-0.5, 0.5]);
+        henyey_greenstein_at_one: HenyeyGreenstein::<f32>::new(0.5).unwrap().sample([0.5, 1.0]);
+        von_mises_fisher_at_nan: VonMisesFisher::<f64>::new(10.0).unwrap()
+            .sample_with_pdf([f64::NAN, 0.5]);
+    }
+
+    #[test]
+    fn negative_zero_and_the_largest_uniform_pass() {
+        for u in [-0.0, f64::ONE_MINUS_EPSILON] {
+            for v in [[u, 0.5], [0.5, u], [u, u]] {
+                let _ = Ggx::<f64>::isotropic(0.3)
+                    .unwrap()
+                    .reflection(wo())
+                    .unwrap()
+                    .sample_with_pdf(v);
+                let _ = Beckmann::<f64>::isotropic(0.3)
+                    .unwrap()
+                    .reflection(wo())
+                    .unwrap()
+                    .sample(v);
+                let _ = HenyeyGreenstein::<f64>::new(-0.5)
+                    .unwrap()
+                    .sample_with_pdf(v);
+                let _ = VonMisesFisher::<f64>::new(10.0).unwrap().sample(v);
+            }
+        }
+    }
+}

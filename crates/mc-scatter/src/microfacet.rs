@@ -94,6 +94,7 @@ impl<F: Float, V: VisibleNormals<F>> Sampler<F> for MicrofacetReflection<V> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         reflect(self.normals.incident(), self.normals.sample(u))
     }
 
@@ -133,7 +134,16 @@ impl<F: Float, V: VisibleNormals<F>> Sampler<F> for MicrofacetReflection<V> {
     /// near backscatter, where the half vector is short).
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         let wi = self.sample(u);
         (wi, self.pdf(wi))
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[V] Sampler<any F> for MicrofacetReflection<V> where [V: VisibleNormals<F>] {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle of ωi",
     }
 }

@@ -115,6 +115,7 @@ impl<F: Float> Sampler<F> for VonMisesFisher<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec3 {
+        mc_core::debug_assert_canonical!(u);
         direction_from_one_minus_cos(self.one_minus_cos(u[0]), u[1])
     }
 
@@ -136,6 +137,7 @@ impl<F: Float> Sampler<F> for VonMisesFisher<F> {
 
     #[inline]
     fn sample_with_pdf(&self, u: [F; 2]) -> (F::Vec3, F) {
+        mc_core::debug_assert_canonical!(u);
         let w = self.sample(u);
         let density = if self.kappa == F::ZERO {
             F::INV_FOUR_PI
@@ -143,5 +145,13 @@ impl<F: Float> Sampler<F> for VonMisesFisher<F> {
             self.normalization * (F::ONE + u[0] * self.expm1_minus_two_kappa)
         };
         (w, density)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for VonMisesFisher<F> {
+        uniform: [F; 2],
+        point: F::Vec3,
+        measure: "solid angle",
     }
 }

@@ -440,6 +440,7 @@ impl<F: Float, const P: usize> Sampler<F> for BilinearSlice<'_, F, P> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec2 {
+        mc_core::debug_assert_canonical!(u);
         self.sample_point(u)
     }
 
@@ -453,5 +454,13 @@ impl<F: Float, const P: usize> Sampler<F> for BilinearSlice<'_, F, P> {
     #[inline]
     fn invert(&self, p: F::Vec2) -> [F; 2] {
         self.invert_point(p)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl['a, F: Float, const P: usize] Sampler<F> for BilinearSlice<'a, F, P> {
+        uniform: [F; 2],
+        point: F::Vec2,
+        measure: "area",
     }
 }

@@ -263,6 +263,7 @@ impl<F: Float> Sampler<F> for PiecewiseBilinear2D<F> {
 
     #[inline]
     fn sample(&self, u: [F; 2]) -> F::Vec2 {
+        mc_core::debug_assert_canonical!(u);
         self.sample_point(u)
     }
 
@@ -278,6 +279,14 @@ impl<F: Float> Sampler<F> for PiecewiseBilinear2D<F> {
     #[inline]
     fn invert(&self, p: F::Vec2) -> [F; 2] {
         self.invert_point(p)
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for PiecewiseBilinear2D<F> {
+        uniform: [F; 2],
+        point: F::Vec2,
+        measure: "area",
     }
 }
 
