@@ -2,7 +2,7 @@
 //! and flagging the integrands whose t-intervals under-cover (x^(−1/2) at the cube's edge, a
 //! call payoff after an inverse-normal map) far more often than a smooth one.
 
-use mc_core::{Float, Sampler, UniformSource};
+use mc_core::{Float, UniformSource};
 use mc_estimate::*;
 use mc_inversion::StandardNormal;
 use mc_qmc::{Sequence, Sobol, SobolScramble};

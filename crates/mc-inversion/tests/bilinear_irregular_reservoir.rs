@@ -18,7 +18,7 @@ mod common;
 use common::{Case, check_point, integrate_pdf, spacing, uniform_grid};
 use mc_core::{Float, Sampler, Vector2};
 use mc_inversion::{
-    Bilinear, ConditionalBilinear2D, ContinuousSampler, InversionError, IrregularPiecewiseLinear1D,
+    Bilinear, ConditionalBilinear2D, InversionError, IrregularPiecewiseLinear1D,
     PiecewiseBilinear2D, PiecewiseLinear1D, WeightedReservoir,
 };
 use mc_rng::Pcg32;

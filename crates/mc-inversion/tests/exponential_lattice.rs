@@ -3,7 +3,7 @@
 //! In release (`cargo test -p mc-inversion --release --test exponential_lattice`) all 2²⁴
 //! points are checked; in debug builds every 61st, so the debug suite stays fast.
 
-use mc_core::{Float, Sampler};
+use mc_core::Float;
 use mc_inversion::Exponential;
 
 const STRIDE: usize = if cfg!(debug_assertions) { 61 } else { 1 };

@@ -1,7 +1,7 @@
 //! Regressions from the extreme-parameter stress rows (`xtask/src/stress/extreme/distributions.rs`):
 //! LogNormal parameters f32 used to accept although every sample had density 0.
 
-use mc_core::{Float, Sampler};
+use mc_core::Float;
 use mc_inversion::{InversionError, LogNormal};
 
 /// 0 and the smallest positive floats, a grid, the largest below 1.

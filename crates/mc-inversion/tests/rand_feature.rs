@@ -2,7 +2,6 @@
 //! `cargo test -p mc-inversion --features rand --test rand_feature`.
 #![cfg(feature = "rand")]
 
-use mc_core::Sampler;
 use mc_inversion::{AliasTable, Exponential, PiecewiseConstant2D, Tent};
 use rand::RngExt;
 use rand::SeedableRng;

@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use mc_core::{Float, Sampler, Vector3};
+use mc_core::{Float, Vector3};
 use mc_scatter::{Ggx, GgxVisibleNormals, ScatterError, reflect};
 use std::f64::consts::PI;
 

@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use mc_core::{Float, Sampler};
+use mc_core::Float;
 use mc_scatter::{HenyeyGreenstein, ScatterError};
 use std::f64::consts::PI;
 
