@@ -27,9 +27,7 @@
 mod device {
     use core::arch::nvptx;
 
-    use mc_gpu_shared::{OwenSobol, TableCdf};
-    use mc_hemisphere::UniformCone;
-    use mc_inversion::Exponential;
+    use mc_gpu_shared::{Exponential, OwenSobol, TableCdf, UniformCone};
 
     /// A kernel that fails an internal bounds check (a bug, not a caller error) stops the whole
     /// launch: the host then gets `CUDA_ERROR_LAUNCH_FAILED` instead of wrong numbers.

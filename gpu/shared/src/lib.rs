@@ -32,6 +32,7 @@
 #![no_std]
 #![forbid(unsafe_code)]
 
+use mc_core::Sampler;
 use mc_estimate::{Accumulator, DirectLighting, Estimator, LightingStrategy};
 use mc_hemisphere::CosineHemisphere;
 use mc_qmc::Sequence;
@@ -59,7 +60,7 @@ pub fn sobol_point(points: &OwenSobol, index: u32) -> [f32; 2] {
 /// rounded once to f32) from dimension 0 of Sobol point `index`.
 #[inline]
 pub fn exponential_sample(exponential: &Exponential<f32>, points: &OwenSobol, index: u32) -> f32 {
-    exponential.sample(points.sample_f(index, 0))
+    Sampler::sample(exponential, points.sample_f(index, 0))
 }
 
 /// A piecewise-constant density on `[min, max]` given by its normalized CDF over `n` equal bins:
@@ -246,7 +247,7 @@ pub fn table_sample(table: &TableCdf<'_>, points: &OwenSobol, index: u32) -> f32
 /// concentric disk lifted to the hemisphere) from dimensions 0 and 1 of Sobol point `index`.
 #[inline]
 pub fn cosine_direction(points: &OwenSobol, index: u32) -> [f32; 3] {
-    let w: Vec3 = CosineHemisphere.sample(sobol_point(points, index));
+    let w: Vec3 = Sampler::<f32>::sample(&CosineHemisphere, sobol_point(points, index));
     w.to_array()
 }
 
@@ -254,7 +255,7 @@ pub fn cosine_direction(points: &OwenSobol, index: u32) -> [f32; 3] {
 /// 0 and 1 of Sobol point `index`.
 #[inline]
 pub fn cone_direction(cone: &UniformCone<f32>, points: &OwenSobol, index: u32) -> [f32; 3] {
-    cone.sample(sobol_point(points, index)).to_array()
+    Sampler::sample(cone, sobol_point(points, index)).to_array()
 }
 
 /// The sky the lighting kernel integrates: `L(ω) = 1 + cos θ` (brightest at the zenith).

@@ -1,8 +1,8 @@
 //! The shared per-index functions compute what the library's samplers compute, and the
 //! non-allocating table lookup agrees with `PiecewiseConstant1D` on the same tables.
 
-use mc_core::Float;
 use mc_core::ulp::ulp_distance;
+use mc_core::{Float, Sampler};
 use mc_gpu_shared::{
     Exponential, OwenSobol, TableCdf, TableError, UniformCone, Vec3, block_sum, cone_direction,
     cosine_direction, exponential_sample, lighting_term, sobol_point, table_sample,
@@ -54,7 +54,7 @@ fn exponential_samples_are_the_exponentials() {
     for i in 0..INDICES {
         let u: f32 = points.sample_f(i, 0);
         let x = exponential_sample(&exponential, &points, i);
-        assert_eq!(x.to_bits(), exponential.sample(u).to_bits());
+        assert_eq!(x.to_bits(), Sampler::sample(&exponential, u).to_bits());
         assert!(x >= 0.0 && x <= exponential.max_sample());
     }
 }
@@ -66,13 +66,13 @@ fn directions_are_the_warps() {
     for i in 0..INDICES {
         let u = sobol_point(&points, i);
         let w = cosine_direction(&points, i);
-        let expected: Vec3 = CosineHemisphere.sample(u);
+        let expected: Vec3 = Sampler::<f32>::sample(&CosineHemisphere, u);
         assert_eq!(w.map(f32::to_bits), expected.to_array().map(f32::to_bits));
         assert!(w[2] >= 0.0);
         let c = cone_direction(&cone, &points, i);
         assert_eq!(
             c.map(f32::to_bits),
-            cone.sample(u).to_array().map(f32::to_bits)
+            Sampler::sample(&cone, u).to_array().map(f32::to_bits)
         );
         assert!(cone.contains(Vec3::from_array(c)));
     }
@@ -151,7 +151,7 @@ fn the_table_lookup_is_piecewise_constant_1d_bit_for_bit() {
         assert_eq!(table.bin_count(), library.bin_count());
         for &u in &uniforms {
             let x = table.sample(u);
-            let expected = library.sample(u);
+            let expected = Sampler::sample(&library, u);
             // The same value as the library's (the same CDF, bin search, edge and rounding
             // arithmetic), hence the same bin, never an empty one, inside the domain.
             assert_eq!(
@@ -160,7 +160,7 @@ fn the_table_lookup_is_piecewise_constant_1d_bit_for_bit() {
                 "u = {u}: {x} vs {expected} ({} ulps)",
                 ulp_distance(x, expected)
             );
-            let bin = library.sample_discrete(u).index;
+            let bin = DiscreteSampler::sample_discrete(&library, u).index;
             assert!(weights[bin] > 0.0);
             assert_eq!(library.bin_of(x), bin, "u = {u}: x = {x}");
             assert!(x >= min && x <= max);
