@@ -872,6 +872,20 @@ mod tests {
         let source = std::fs::read_to_string(&path).unwrap();
         let summary = check_ptx(&source).unwrap();
         assert!(summary.rounded_float_instructions > 0);
+        let mut entry_points = summary.entry_points.clone();
+        entry_points.sort();
+        let mut expected: Vec<&str> = Kernel::ALL.iter().map(|k| k.entry_point()).collect();
+        expected.sort();
+        assert_eq!(entry_points, expected);
+        // The same module with one multiply left free to fuse, and with one kernel renamed,
+        // is refused: the check can fail on the real thing, not only on synthetic input.
+        let fusable = source.replacen("mul.rn.f32", "mul.f32", 1);
+        assert_eq!(check_ptx(&fusable).unwrap_err().len(), 1);
+        let renamed = source.replacen(".entry cone_directions(", ".entry cones(", 1);
+        assert_eq!(
+            check_ptx(&renamed).unwrap_err(),
+            vec!["no `.entry cone_directions` in the PTX".to_string()]
+        );
     }
 
     #[test]
