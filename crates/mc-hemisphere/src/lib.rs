@@ -20,6 +20,10 @@
 //! | [`UniformTriangle`] | barycentrics `[b₀, b₁, b₂]` (Heitz's map) | 2 (area of (b₀, b₁)) |
 //! | [`TriangleSurface`] | a triangle in space | 1/area (area) |
 //!
+//! Every warp's methods are also inherent (one calling convention, no trait import needed),
+//! with the precision inferred from the argument for the warps whose type does not name it:
+//! `CosineHemisphere.pdf(w)` is the f64 density when `w` is a `DVec3`.
+//!
 //! Directions are expressed in a local frame whose +z axis is the normal (or the cone's axis);
 //! [`Frame`] moves them to and from world space. The spherical helpers ([`cos_theta`],
 //! [`sin_theta`], [`phi`], [`spherical_direction`], [`one_minus_cos_theta`]) and the density
@@ -32,7 +36,7 @@
 //! √(1 − z²).
 //!
 //! ```
-//! use mc_hemisphere::{CosineHemisphere, Frame, Sampler};
+//! use mc_hemisphere::{CosineHemisphere, Frame};
 //! use mc_core::glam::DVec3;
 //!
 //! let frame = Frame::<f64>::from_normal(DVec3::new(0.0, 0.6, 0.8));

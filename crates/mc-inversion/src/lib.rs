@@ -93,9 +93,11 @@
 //! - `rand`: `rand::distr::Distribution` for every sampler (`rng.sample(&exponential)`),
 //!   drawing the uniform as the top 24 (f32) or 53 (f64) random bits.
 //!
+//! Every method is also inherent (no trait import needed, as below), and the precision is
+//! inferred from the argument where the type does not name it ([`StandardNormal`]).
+//!
 //! ```
-//! use mc_core::Sampler;
-//! use mc_inversion::{DiscreteSampler, Exponential, PiecewiseConstant1D};
+//! use mc_inversion::{Exponential, PiecewiseConstant1D};
 //! let distance = Exponential::<f32>::new(0.5)?.sample(0.25);
 //! assert!(distance > 0.0);
 //! let table = PiecewiseConstant1D::<f64>::new(&[1.0, 2.0, 1.0], -1.0, 1.0)?;
@@ -197,6 +199,48 @@ pub trait DiscreteSampler<F: Float> {
         self.len() == 0
     }
 }
+
+/// Inherent [`DiscreteSampler`] methods (`sample_discrete`, `pmf`, `len`, `is_empty`) for the
+/// discrete samplers, so that, as with [`mc_core::sampler_methods!`] for the [`Sampler`]
+/// methods, no trait needs importing. They forward to the trait impl.
+#[cfg(feature = "alloc")]
+macro_rules! discrete_methods {
+    ($($ty:ident),*) => {$(
+        impl<F: Float> $ty<F> {
+            /// Chooses an index with one canonical uniform `u ∈ [0, 1)`, with its probability
+            /// and the remaining uniform. Callable without importing [`DiscreteSampler`]; debug
+            /// builds assert that `u` is canonical.
+            #[inline]
+            pub fn sample_discrete(&self, u: F) -> DiscreteSample<F> {
+                <Self as DiscreteSampler<F>>::sample_discrete(self, u)
+            }
+
+            /// The probability of `index` (per unit counting measure); 0 out of range. Callable
+            /// without importing [`DiscreteSampler`].
+            #[inline]
+            pub fn pmf(&self, index: usize) -> F {
+                <Self as DiscreteSampler<F>>::pmf(self, index)
+            }
+
+            /// The number of outcomes, at least 1. Callable without importing
+            /// [`DiscreteSampler`].
+            #[inline]
+            pub fn len(&self) -> usize {
+                <Self as DiscreteSampler<F>>::len(self)
+            }
+
+            /// Always `false`: every table has at least one outcome. Callable without
+            /// importing [`DiscreteSampler`].
+            #[inline]
+            pub fn is_empty(&self) -> bool {
+                <Self as DiscreteSampler<F>>::is_empty(self)
+            }
+        }
+    )*};
+}
+
+#[cfg(feature = "alloc")]
+discrete_methods!(AliasTable, PiecewiseConstant1D);
 
 /// Debug builds assert that every `sample` (and `sample_with_pdf`, `sample_slice`,
 /// `sample_discrete`) gets a canonical uniform: `u = 1`, NaN or a negative `u` panics, naming

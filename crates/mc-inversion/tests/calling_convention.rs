@@ -1,12 +1,13 @@
 //! One calling convention for every sampler: `sample`, `pdf`, `invert`, `sample_with_pdf`,
-//! `sample_slice` (and `cdf`, `support` for the 1D continuous ones) are inherent methods,
-//! callable with no trait in scope (this file imports none), the precision inferred from the
-//! argument, in f32 and f64; each gives the trait's result bit for bit. With the traits in
-//! scope too (a glob import, as the facade's prelude is), the same calls compile, unambiguous
-//! and without warnings.
+//! `sample_slice` (and `cdf`, `support` for the 1D continuous ones, `sample_discrete`, `pmf`,
+//! `len`, `is_empty` for the discrete ones) are inherent methods, callable with no trait in
+//! scope (this file imports none), the precision inferred from the argument, in f32 and f64;
+//! each gives the trait's result bit for bit. With the traits in scope too (a glob import, as
+//! the facade's prelude is), the same calls compile, unambiguous and without warnings.
 //!
 //! Before the inherent methods every sampler here needed `use Sampler` (and
-//! `use ContinuousSampler` for `cdf`): this file did not compile.
+//! `use ContinuousSampler` for `cdf`, `use DiscreteSampler` for `sample_discrete`): this file
+//! did not compile.
 
 use mc_inversion::{
     AliasTable, Bilinear, ConditionalBilinear2D, Exponential, IrregularPiecewiseLinear1D, Linear,
@@ -156,6 +157,30 @@ macro_rules! continuous_same_as_trait {
     }};
 }
 
+/// `sample_discrete`, `pmf`, `len` and `is_empty` of a discrete sampler, against the trait's.
+macro_rules! discrete_same_as_trait {
+    ($sampler:expr, $f:ty, $uniforms:expr) => {{
+        let sampler = &$sampler;
+        for &u in $uniforms.iter() {
+            let pick = sampler.sample_discrete(u);
+            let trait_pick = <_ as mc_inversion::DiscreteSampler<$f>>::sample_discrete(sampler, u);
+            assert_eq!(pick.index, trait_pick.index, "sample_discrete({u:?})");
+            assert_eq!(
+                [pick.probability, pick.remaining_u].bits(),
+                [trait_pick.probability, trait_pick.remaining_u].bits()
+            );
+        }
+        let len = sampler.len();
+        assert_eq!(len, <_ as mc_inversion::DiscreteSampler<$f>>::len(sampler));
+        assert!(!sampler.is_empty());
+        for index in 0..=len {
+            let p: $f = sampler.pmf(index);
+            let trait_p = <_ as mc_inversion::DiscreteSampler<$f>>::pmf(sampler, index);
+            assert_eq!(p.bits(), trait_p.bits(), "pmf({index})");
+        }
+    }};
+}
+
 macro_rules! analytic {
     ($f:ty, $values:expr) => {{
         continuous_same_as_trait!(Exponential::<$f>::new(2.0).unwrap(), $f, $values);
@@ -203,6 +228,12 @@ macro_rules! tables {
             $values
         );
         same_as_trait!(AliasTable::new(&values).unwrap(), $f, $values);
+        discrete_same_as_trait!(AliasTable::new(&values).unwrap(), $f, $values);
+        discrete_same_as_trait!(
+            PiecewiseConstant1D::new(&values, -1.0, 2.0).unwrap(),
+            $f,
+            $values
+        );
         let image: [$f; 6] = [0.0, 1.0, 2.0, 4.0, 0.0, 1.0];
         let (min, max): ([$f; 2], [$f; 2]) = ([0.0, -1.0], [2.0, 1.0]);
         same_as_trait!(

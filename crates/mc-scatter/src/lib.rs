@@ -13,6 +13,8 @@
 //! | Henyey–Greenstein | [`HenyeyGreenstein`] | the sphere | (1 − g²)/(4π (1 + g² − 2g cos θ)^{3/2}) (solid angle) |
 //! | von Mises–Fisher | [`VonMisesFisher`] | the sphere | κ/(2π(1 − e^{−2κ})) e^{κ(cos θ − 1)} (solid angle) |
 //!
+//! Every lobe's methods are also inherent (one calling convention, no trait import needed).
+//!
 //! Directions are local: move them to and from world space with
 //! [`mc_hemisphere::Frame`] built on the shading normal (for a phase function, on the
 //! direction of propagation).
@@ -31,7 +33,7 @@
 //! from κ = 0 (the uniform sphere) to 10¹⁰ without overflow.
 //!
 //! ```
-//! use mc_scatter::{Ggx, HenyeyGreenstein, Sampler, VonMisesFisher};
+//! use mc_scatter::{Ggx, HenyeyGreenstein, VonMisesFisher};
 //! use mc_core::glam::DVec3;
 //!
 //! // A rough conductor lit at 60°: sample a reflected direction and its density.
