@@ -102,7 +102,7 @@ impl Kernel {
 
 impl fmt::Display for Kernel {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.entry_point())
+        f.pad(self.entry_point())
     }
 }
 
