@@ -287,6 +287,9 @@ mod canonical_uniforms {
         table_2d_at_one: PiecewiseConstant2D::<f64>::new(&[1.0; 4], 2, 2, [0.0; 2], [1.0; 2])
             .unwrap()
             .sample([0.5, 1.0]);
+        reservoir_add_at_one: WeightedReservoir::<u8, f64>::default().add(1, 1.0, 1.0);
+        reservoir_merge_at_nan: WeightedReservoir::<u8, f32>::default()
+            .merge(WeightedReservoir::default(), f32::NAN);
         bilinear_at_nan: Bilinear::<f32>::new([1.0, 2.0, 3.0, 4.0]).unwrap().sample([f32::NAN, 0.5]);
     }
 

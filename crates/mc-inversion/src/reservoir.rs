@@ -71,6 +71,7 @@ impl<T, F: Float> WeightedReservoir<T, F> {
     /// overflow f64). The reservoir is unchanged on error.
     #[inline]
     pub fn add(&mut self, item: T, weight: F, u: F) -> Result<bool, InversionError> {
+        mc_core::debug_assert_canonical!(u);
         let w = weight.into_f64();
         if !(w.is_finite() && w >= 0.0) {
             return Err(InversionError::InvalidWeight {
@@ -104,6 +105,7 @@ impl<T, F: Float> WeightedReservoir<T, F> {
     /// reservoir is then unchanged.
     #[inline]
     pub fn merge(&mut self, other: Self, u: F) -> Result<bool, InversionError> {
+        mc_core::debug_assert_canonical!(u);
         let sum = self.weight_sum + other.weight_sum;
         if sum.is_infinite() {
             return Err(InversionError::SumOverflow);
