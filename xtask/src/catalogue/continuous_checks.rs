@@ -322,7 +322,9 @@ fn print_monotonicity_table() {
 
 /// For each sampler and precision, over the edge uniforms and the grid `k/2¹⁶`: the largest
 /// round-trip error in units of `ε_F + p(x)·ulp(x)` and in raw `ε_F`; for f32, the largest
-/// distance in ulps of `sample(u)` from the f64 sampler's value (correctly rounded first).
+/// distance in ulps of `sample(u)` from the f64 sampler's value (correctly rounded first; at
+/// u = 0 also from its value at 2⁻¹⁴⁹, for the samplers that read 0 as their type's smallest
+/// positive value).
 #[test]
 #[ignore = "prints the accuracy table; run in release with --nocapture"]
 fn print_accuracy_table() {
@@ -339,8 +341,14 @@ fn print_accuracy_table() {
         let mut worst = 0u64;
         for &u in &us {
             let x = single.sampler.sample(u);
-            let reference = double.sampler.sample(f64::from(u));
-            worst = worst.max(ulps_from_reference(x, reference));
+            let mut ulps = ulps_from_reference(x, double.sampler.sample(f64::from(u)));
+            if u == 0.0 {
+                // The normal family and the logistic read u = 0 as the smallest positive
+                // value of their own type: 2⁻¹⁴⁹ in f32.
+                let smallest = f64::from(f32::from_bits(1));
+                ulps = ulps.min(ulps_from_reference(x, double.sampler.sample(smallest)));
+            }
+            worst = worst.max(ulps);
         }
         let (a, b) = (&r32[k], &r64[k]);
         println!(
