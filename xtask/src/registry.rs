@@ -3,6 +3,7 @@
 //! [`crate::catalogue`].
 
 use crate::catalogue::{Builder, Cases, Entry};
+use crate::stress::sweep::Sweeper;
 use mc_core::Float;
 use mc_inversion::ContinuousSampler;
 use mc_validate::erased::DynSampler;
@@ -18,6 +19,10 @@ pub trait CliFloat: Float + FromStr + Display + Debug + Send + Sync + 'static {
     fn builder(entry: &Entry) -> Builder<Self>;
     /// The entry's validation cases in this precision.
     fn cases(entry: &Entry) -> Cases<Self>;
+    /// The stress sweep of a 1D sampler, compiled for its type: f32 only.
+    fn sweeper<S: ContinuousSampler<Self> + Send + Sync + Clone + 'static>(
+        sampler: &S,
+    ) -> Option<Sweeper>;
 }
 
 impl CliFloat for f32 {
@@ -27,6 +32,11 @@ impl CliFloat for f32 {
     fn cases(entry: &Entry) -> Cases<f32> {
         entry.cases_f32
     }
+    fn sweeper<S: ContinuousSampler<f32> + Send + Sync + Clone + 'static>(
+        sampler: &S,
+    ) -> Option<Sweeper> {
+        Some(crate::stress::sweep::sweeper(sampler.clone()))
+    }
 }
 
 impl CliFloat for f64 {
@@ -35,6 +45,9 @@ impl CliFloat for f64 {
     }
     fn cases(entry: &Entry) -> Cases<f64> {
         entry.cases_f64
+    }
+    fn sweeper<S>(_: &S) -> Option<Sweeper> {
+        None
     }
 }
 
@@ -82,6 +95,8 @@ pub struct Built<F> {
     /// For 1D samplers: the typed sampler itself, for the checks and sweeps that need its
     /// support, cdf and inverse (the crate-level checks of `catalogue`'s tests, `stress`).
     pub continuous: Option<SharedContinuous<F>>,
+    /// For 1D f32 samplers: the stress sweep, compiled for the sampler's type.
+    pub sweeper: Option<Sweeper>,
 }
 
 /// A typed 1D sampler shared between threads.
@@ -96,6 +111,7 @@ impl<F> Built<F> {
             pmf: None,
             points: None,
             continuous: None,
+            sweeper: None,
         }
     }
 }
@@ -155,6 +171,7 @@ pub fn continuous<F: CliFloat, S: ContinuousSampler<F> + Send + Sync + Clone + '
         cdf: Some(Arc::new(move |x| c.cdf(x).into_f64())),
         pmf: None,
         points: None,
+        sweeper: F::sweeper(&s),
         continuous: Some(Arc::new(s)),
     }
 }

@@ -297,6 +297,7 @@ pub fn weighted_reservoir<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, S
         pmf: Some(pmf),
         points: None,
         continuous: None,
+        sweeper: None,
     })
 }
 

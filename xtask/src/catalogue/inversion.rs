@@ -236,6 +236,7 @@ pub fn alias<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
         pmf: Some(pmf),
         points: None,
         continuous: None,
+        sweeper: None,
     })
 }
 

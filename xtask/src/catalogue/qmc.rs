@@ -39,6 +39,7 @@ fn point_set<F: CliFloat>(dims: usize, points: PointsFn<F>) -> Built<F> {
         pmf: None,
         points: Some(points),
         continuous: None,
+        sweeper: None,
     }
 }
 

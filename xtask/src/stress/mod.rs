@@ -22,7 +22,7 @@ mod kernels;
 mod qmc;
 mod reference;
 mod report;
-mod sweep;
+pub(crate) mod sweep;
 mod warps;
 
 use std::time::Instant;

@@ -20,13 +20,14 @@
 //!   and the logistic tests measure against 60-digit values: the row then checks that the f32
 //!   sampler is the f64 one rounded, not the f64 one itself.
 
+use std::sync::Arc;
 use std::thread;
 
 use mc_core::ulp::{ulp_distance, ulps_from_reference};
 use mc_inversion::ContinuousSampler;
 
 use crate::catalogue;
-use crate::registry::{SharedContinuous, build};
+use crate::registry::build;
 
 use super::report::{Report, Worst, f32_input};
 
@@ -114,7 +115,7 @@ impl Plan {
 
 /// What one thread saw over its share of the inputs.
 #[derive(Clone, Copy, Default)]
-struct Stats {
+pub struct Stats {
     support: Worst<f32>,
     monotone: Worst<f32>,
     pdf: Worst<f32>,
@@ -169,12 +170,22 @@ fn spacing(x: f32) -> f64 {
     a.next_up() as f64 - a as f64
 }
 
+/// [`sweep_range`] for one f32 sampler, compiled for its type (built by [`sweeper`] where the
+/// type is known, in `registry::continuous`), so that the sweep's inner loop calls the sampler
+/// directly, not through a trait object.
+pub type Sweeper = Arc<dyn Fn(&Subject, &Plan, u64, u64) -> Stats + Send + Sync>;
+
+/// The [`Sweeper`] of `sampler`.
+pub fn sweeper<S: ContinuousSampler<f32> + Send + Sync + 'static>(sampler: S) -> Sweeper {
+    Arc::new(move |subject, plan, from, to| sweep_range(&sampler, subject, plan, from, to))
+}
+
 /// One sampler under sweep: the f32 sampler, its f64 reference inverse and its bounds.
 pub struct Subject {
     /// The sampler with its parameters, as printed.
     pub name: String,
-    /// The f32 sampler.
-    pub sampler: SharedContinuous<f32>,
+    /// The sweep of the f32 sampler.
+    pub sweeper: Sweeper,
     /// The exact inverse CDF evaluated in f64.
     pub reference: Box<dyn Fn(f64) -> f64 + Sync>,
     /// The stated round-trip bound, in units of `ε + pdf(x)·ulp(x)`.
@@ -183,8 +194,13 @@ pub struct Subject {
     pub ulp_limit: u64,
 }
 
-fn sweep_range(subject: &Subject, plan: &Plan, from: u64, to: u64) -> Stats {
-    let s: &dyn ContinuousSampler<f32> = &*subject.sampler;
+fn sweep_range<S: ContinuousSampler<f32>>(
+    s: &S,
+    subject: &Subject,
+    plan: &Plan,
+    from: u64,
+    to: u64,
+) -> Stats {
     let (lo, hi) = s.support();
     let eps = f64::from(f32::EPSILON);
     let mut st = Stats::default();
@@ -226,7 +242,7 @@ pub fn sweep(subject: &Subject, plan: &Plan, threads: usize, report: &mut Report
         let handles: Vec<_> = (0..threads)
             .map(|t| {
                 let (from, to) = (n * t / threads, n * (t + 1) / threads);
-                scope.spawn(move || sweep_range(subject, plan, from, to))
+                scope.spawn(move || (subject.sweeper)(subject, plan, from, to))
             })
             .collect();
         handles
@@ -342,12 +358,12 @@ fn subject(
     continuous: &catalogue::Continuous1D,
     swept: &catalogue::Swept,
 ) -> Result<Subject, String> {
-    let sampler = build::<f32>(name, &swept.params)?
-        .continuous
+    let sweeper = build::<f32>(name, &swept.params)?
+        .sweeper
         .ok_or_else(|| format!("`{name}` is not a continuous 1D sampler"))?;
     Ok(Subject {
         name: swept.label.clone(),
-        sampler,
+        sweeper,
         reference: (swept.reference)(&swept.params)?,
         round_trip_bound: continuous.round_trip_bound,
         ulp_limit: continuous.ulp_limit,
@@ -381,7 +397,11 @@ mod tests {
         for (entry, continuous) in catalogue::continuous_1d() {
             for swept in (continuous.swept)() {
                 let s = subject(entry.name, continuous, &swept).expect("a valid subject");
-                let x = s.sampler.sample(0.5);
+                let sampler = build::<f32>(entry.name, &swept.params)
+                    .ok()
+                    .and_then(|b| b.continuous)
+                    .expect("a 1D sampler");
+                let x = sampler.sample(0.5);
                 let reference = (s.reference)(0.5);
                 assert!(
                     ulps_from_reference(x, reference) <= s.ulp_limit,
