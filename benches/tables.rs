@@ -13,7 +13,7 @@ use std::hint::black_box;
 
 use criterion::{BatchSize, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use montecarlo::core::Sampler;
-use montecarlo::inversion::{AliasTable, DiscreteSampler, PiecewiseConstant1D};
+use montecarlo::inversion::{AliasTable, PiecewiseConstant1D};
 use montecarlo::rng::Pcg32;
 use rand::distr::Distribution;
 use rand::distr::weighted::WeightedIndex;

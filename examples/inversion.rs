@@ -13,8 +13,8 @@
 #[path = "common/svg.rs"]
 mod svg;
 
+use montecarlo::Pcg32;
 use montecarlo::inversion::{Exponential, PiecewiseConstant2D};
-use montecarlo::{Pcg32, Sampler};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let quick = std::env::args().any(|a| a == "--quick");

@@ -8,14 +8,13 @@
 //! Every comparison is written `err <= tol`, so that NaN fails.
 
 use montecarlo::Float;
-use montecarlo::Sampler;
 use montecarlo::core::glam::{DVec3, Vec3};
 use montecarlo::core::ulp::{ulp_distance, ulps_from_reference, within_ulps};
 use montecarlo::estimate::{Accumulator, balance_heuristic, jitter, power_heuristic};
 use montecarlo::hemisphere::{CosineHemisphere, UniformCone, UniformHemisphere, UniformSphere};
 use montecarlo::inversion::{
-    AliasTable, DiscreteSampler, Exponential, InversionError, Linear, PiecewiseConstant1D,
-    PiecewiseConstant2D, PiecewiseLinear1D,
+    AliasTable, Exponential, InversionError, Linear, PiecewiseConstant1D, PiecewiseConstant2D,
+    PiecewiseLinear1D,
 };
 use montecarlo::rng::Pcg32;
 

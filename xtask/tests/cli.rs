@@ -2,7 +2,6 @@
 //! exit code 2 on bad input, `validate` failing (with its CSV and SVG) on a broken sampler, and
 //! `bench --peers --no-run` building its ratio table from fixture estimates.
 
-use mc_core::Sampler;
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
