@@ -54,6 +54,8 @@ mod hash;
 mod independent;
 mod joe_kuo;
 mod kronecker;
+mod open;
+mod replicates;
 mod sequence;
 mod sobol;
 mod stratified;
@@ -67,6 +69,8 @@ pub use independent::{Independent, IndependentSource};
 pub use kronecker::{KRONECKER_MAX_DIMENSIONS, Kronecker};
 /// The traits this crate implements, re-exported so that depending on it alone is enough.
 pub use mc_core::{Float, UniformSource};
+pub use open::{OpenInterval, open_unit};
+pub use replicates::{ReplicateSeeds, replicate_seed, replicate_seeds};
 pub use sequence::{OutOfRange, Sequence, SequenceCursor};
 pub use sobol::{OwenSobol, SOBOL_DIMENSIONS, SOBOL_POINTS, Sobol, SobolScramble};
 pub use stratified::{LatinHypercube, Stratified};
