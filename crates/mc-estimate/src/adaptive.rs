@@ -2,15 +2,22 @@
 //!
 //! A run has two kinds of batch. **Pilot** batches only measure: their variance (and, for RQMC,
 //! the rate at which the replicates' variance falls as points are added) predicts how many
-//! terms the target needs. Once the pilot is large enough for the prediction to be reliable,
-//! a **final** batch of that many *fresh* terms (indices never used before; fresh replicates
-//! for RQMC) is drawn and the estimate comes from it alone. The final batch's size is fixed
-//! before any of its terms is seen, so its error is an ordinary fixed-size error: the
-//! optional-stopping bias of "stop the first time the half-width looks small enough" never
-//! enters. The prediction is inflated by one standard error of the pilot's own σ̂ and taken at
-//! the pilot's lower bound for |mean|, so that the target holds with at least the nominal
-//! probability. The final batch must confirm the target with its own half-width; if it does
-//! not (a pilot that missed a rare spike), it joins the pilot and a new final batch is drawn.
+//! terms the target needs. The prediction is inflated by one standard error of the pilot's own
+//! σ̂ and taken at the pilot's lower bound for |mean|, so that the target holds with at least
+//! the nominal probability. Once the pilot is large enough for the prediction to be reliable,
+//! the **final** size is fixed from the pilot's variance alone, and the final estimate must
+//! confirm the target with its own half-width; if it does not (a pilot that missed a rare
+//! spike), the run plans again from what the final estimate measured.
+//!
+//! - [`run_until`] (i.i.d. terms) draws a final batch of *fresh* terms (indices never used
+//!   before) and reports the estimate from it alone: its error is an ordinary fixed-size error,
+//!   and the optional-stopping bias of "stop the first time the half-width looks small enough"
+//!   never enters.
+//! - [`run_replicated_until`] (RQMC) extends the pilot's own replicates to the planned number of
+//!   points and adds fresh replicates if the plan asks for more (Stein's two-stage procedure):
+//!   the plan depends on the pilot only through the replicates' sample variances, which for
+//!   near-normal replicate means are independent of their mean, so the final error is again a
+//!   fixed-size one, and the pilot's points are not thrown away.
 
 use mc_core::{Float, UniformSource};
 
@@ -138,7 +145,8 @@ impl StoppingRule {
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub struct AdaptiveEstimate {
-    /// The estimate from the last final batch alone (fresh terms, sized from the pilot).
+    /// The final estimate, sized from the pilot: for [`run_until`] the last final batch of fresh
+    /// terms alone; for [`run_replicated_until`] every replicate at the final size.
     pub estimate: Estimate,
     /// The confidence half-width of `estimate`.
     pub half_width: f64,
@@ -295,20 +303,34 @@ where
     }
 }
 
-/// Randomized QMC until the rule is met, with the same pilot-then-fresh-final plan as
-/// [`run_until`]: `replicates` independent sources (`make_source(r)`, r = 0, 1, …) are extended
-/// by doubling (batch, 2·batch, 4·batch, … points, so Sobol nets stay complete) while the pilot
-/// measures the replicate means' variance and its rate of decay in the number of points m,
-/// V(m) ∝ m^(−β) (β from the last two looks, kept in [1, 3]). The final batch is `replicates`
-/// fresh sources (`make_source(r)` with r beyond every r used so far) of the predicted power of
-/// 2 points each, and the estimate is the t-interval over their means alone. The final batch
-/// confirms when z·σ̂ of its mean (the normal quantile, not Student's t: the margin is in the
-/// plan) meets the target; [`AdaptiveEstimate::half_width`] is still the Student-t one. The
-/// budget and [`AdaptiveEstimate::calls`] count points over all replicates.
+/// Randomized QMC until the rule is met: `replicates` independent sources (`make_source(r)`,
+/// r = 0, 1, …) are extended by doubling (batch, 2·batch, 4·batch, … points, so Sobol nets
+/// stay complete) while the pilot measures the replicate means' variance and its rate of decay
+/// in the number of points m, V(m) ∝ m^(−β) (β from the last two looks, kept in [1, 3]).
 ///
-/// Measured (1000 seeds, 8 Owen-scrambled Sobol replicates, ∫ e^(x+yz) over the unit cube): the
-/// error is within a relative 10⁻³ in 99.6% of runs at 1.6× the calls of the smallest fixed
-/// power-of-2 size that meets it in 95%, and within 10⁻⁴ in 98.5% at 1.4×.
+/// **The plan.** From the pilot, the cheapest final size R_f·m_f that meets the target: m_f a
+/// power-of-2 multiple of the first batch (a scrambled net loses its convergence between powers
+/// of 2, so m_f is never rounded to anything else) and R_f ≥ `replicates`. The replicate count
+/// is the fine-grained knob: a target just beyond a power of 2 is met with a few more replicates
+/// of that power rather than with twice the points. As in [`run_until`], the prediction is
+/// inflated by one standard error of the pilot's σ̂ and taken at the pilot's lower bound for
+/// |mean|.
+///
+/// **Stein's two stages.** The final estimate is the pilot's own replicates, extended to m_f
+/// points, together with R_f − R fresh ones (`make_source(r)` with r beyond every r used so
+/// far). This costs no more than the final size itself, and it keeps the final error an
+/// ordinary fixed-size one: the plan depends on the pilot only through the replicates' sample
+/// variances, and for (near-)normal replicate means the mean is independent of the sample
+/// variances (Stein 1945's two-stage argument, which holds jointly for the means at every size:
+/// the mean vector of i.i.d. normal vectors is independent of their sample covariance), so
+/// choosing the size from them does not bias the error. The final estimate confirms when z·σ̂ of
+/// its mean (the normal quantile: the margin is in the plan) meets the target; otherwise its
+/// own variance, measured at the final size, plans a larger final estimate from the same
+/// replicates. [`AdaptiveEstimate::half_width`] is the Student-t one. The budget and
+/// [`AdaptiveEstimate::calls`] count points over all replicates.
+///
+/// Measured (1000 seeds each, 8 Owen-scrambled Sobol replicates, ∫ e^(x+yz) over the unit cube,
+/// first batch 16): see the `adaptive-rqmc` rows of `cargo xtask validate`.
 #[cfg(feature = "alloc")]
 pub fn run_replicated_until<F, E, S, M>(
     estimator: &mut E,
@@ -329,23 +351,30 @@ where
             what: "replicates beyond the first",
         });
     }
-    let mut sources: Vec<S> = (0..replicates).map(&mut make_source).collect();
+    let mut runs: Vec<(S, Accumulator)> = (0..replicates)
+        .map(|r| (make_source(r), Accumulator::new()))
+        .collect();
     let mut next_replicate = replicates;
-    let mut accumulators: Vec<Accumulator> = (0..replicates).map(|_| Accumulator::new()).collect();
-    let mut per_replicate = 0u64;
-    let mut batch = rule.batch_size;
+    // Points in every replicate so far.
+    let mut points = 0u64;
     let mut critical = None;
     let mut spent = 0u64;
     let mut previous: Option<(u64, f64)> = None;
-    let mut looks = 0u32;
+    let mut rate = 1.0;
     let z = rule.planning_quantile();
+    // The next size: (points per replicate, replicates), from the pilot's doubling or a plan.
+    let mut next = (rule.batch_size, replicates);
+    let mut planned = false;
     loop {
-        if spent.saturating_add(batch.saturating_mul(replicates)) > rule.max_samples {
-            // No room for another pilot look: report the pilot as it stands.
-            let estimate = replicate_estimate(&accumulators, rule)?;
-            let (half_width, met) = rule.is_met(&estimate, &mut critical)?;
-            // Only a final batch can converge: a pilot carries no margin.
-            let _ = met;
+        let (wanted_points, wanted_replicates) = next;
+        let wanted_points = wanted_points.max(points);
+        let cost = (wanted_replicates - runs.len() as u64)
+            .saturating_mul(wanted_points)
+            .saturating_add((wanted_points - points).saturating_mul(runs.len() as u64));
+        if spent.saturating_add(cost) > rule.max_samples {
+            // No room for the next step: report what there is, unconverged.
+            let estimate = replicate_estimate_of(&runs, rule);
+            let (half_width, _) = rule.is_met(&estimate, &mut critical)?;
             return Ok(AdaptiveEstimate {
                 estimate,
                 half_width,
@@ -353,102 +382,157 @@ where
                 calls: spent,
             });
         }
-        for (source, accumulator) in sources.iter_mut().zip(accumulators.iter_mut()) {
-            estimator.accumulate(source, per_replicate, batch, accumulator);
-        }
-        per_replicate += batch;
-        spent += batch * replicates;
-        let non_finite: u64 = accumulators.iter().map(Accumulator::non_finite_count).sum();
-        rule.check_non_finite(non_finite, spent)?;
-        let pilot = replicate_estimate(&accumulators, rule)?;
-        let variance = pilot.variance_of_mean;
-        // The decay rate from the last two looks (points doubled between them).
-        let rate = match previous {
-            Some((points, earlier)) if earlier > 0.0 && variance > 0.0 => {
-                let ratio = libm::log2(earlier / variance)
-                    / libm::log2(per_replicate as f64 / points as f64);
-                if ratio.is_finite() {
-                    ratio.clamp(1.0, 3.0)
-                } else {
-                    1.0
-                }
+        // Extend the replicates to `wanted_points`, then add fresh ones of that many points.
+        if wanted_points > points {
+            for (source, accumulator) in runs.iter_mut() {
+                estimator.accumulate(source, points, wanted_points - points, accumulator);
             }
-            _ => 1.0,
-        };
-        previous = Some((per_replicate, variance));
-        looks += 1;
-        batch = per_replicate;
-        let target = rule.planning_target(&pilot);
-        // Two looks at least, so that the rate is measured.
-        if !(target > 0.0) || !variance.is_finite() || looks < 2 {
-            continue;
         }
-        // Needed: z·√V(m_f) ≤ target, V(m_f) = V(m)·(m/m_f)^β, with √V inflated by the pilot's
-        // one-standard-error margin on σ̂ (R − 1 degrees of freedom); rounding m_f up to a
-        // power of 2 adds to the margin.
-        let inflation = sigma_inflation(pilot.degrees_of_freedom);
-        let needed_variance = (target / (z * inflation)) * (target / (z * inflation));
-        let factor = if variance <= needed_variance {
-            1.0
-        } else {
-            libm::pow(variance / needed_variance, 1.0 / rate)
-        };
-        let wanted = per_replicate as f64 * factor;
-        // Keep doubling the pilot until it is at least a quarter of the final size: the rate
-        // and the variance are measured near where they are used.
-        if wanted > 4.0 * per_replicate as f64 {
-            continue;
-        }
-        let mut final_points = rule.batch_size;
-        while (final_points as f64) < wanted {
-            final_points = final_points.saturating_mul(2);
-        }
-        if spent.saturating_add(final_points.saturating_mul(replicates)) > rule.max_samples {
-            continue;
-        }
-        let mut fresh: Vec<Accumulator> = Vec::new();
-        for _ in 0..replicates {
+        while (runs.len() as u64) < wanted_replicates {
             let mut source = make_source(next_replicate);
             next_replicate += 1;
             let mut accumulator = Accumulator::new();
-            estimator.accumulate(&mut source, 0, final_points, &mut accumulator);
-            fresh.push(accumulator);
+            estimator.accumulate(&mut source, 0, wanted_points, &mut accumulator);
+            runs.push((source, accumulator));
         }
-        spent += final_points * replicates;
-        let non_finite: u64 = fresh.iter().map(Accumulator::non_finite_count).sum();
+        spent += cost;
+        points = wanted_points;
+        let non_finite: u64 = runs.iter().map(|(_, a)| a.non_finite_count()).sum();
         rule.check_non_finite(non_finite, spent)?;
-        let estimate = replicate_estimate(&fresh, rule)?;
-        let (half_width, _) = rule.is_met(&estimate, &mut critical)?;
-        // The confirmation takes the normal quantile: the margin is already in the plan, and
-        // the Student-t check on R − 1 degrees of freedom would reject a good final batch a
-        // third of the time for 8 replicates, each rejection costing a whole batch.
-        let met = estimate.is_trustworthy()
-            && z * estimate.standard_error() <= rule.target(estimate.value);
-        if met {
-            return Ok(AdaptiveEstimate {
-                estimate,
-                half_width,
-                converged: true,
-                calls: spent,
-            });
+        let estimate = replicate_estimate_of(&runs, rule);
+        let variance = estimate.variance_of_mean * runs.len() as f64;
+        if planned {
+            // The planned size: confirm, or plan again from what it measured.
+            let met = estimate.is_trustworthy()
+                && z * estimate.standard_error() <= rule.target(estimate.value);
+            if met {
+                let (half_width, _) = rule.is_met(&estimate, &mut critical)?;
+                return Ok(AdaptiveEstimate {
+                    estimate,
+                    half_width,
+                    converged: true,
+                    calls: spent,
+                });
+            }
+        } else {
+            // A pilot look: the decay rate from the last two looks (points doubled between).
+            rate = match previous {
+                Some((earlier_points, earlier)) if earlier > 0.0 && variance > 0.0 => {
+                    let ratio = libm::log2(earlier / variance)
+                        / libm::log2(points as f64 / earlier_points as f64);
+                    if ratio.is_finite() {
+                        ratio.clamp(1.0, 3.0)
+                    } else {
+                        1.0
+                    }
+                }
+                _ => 1.0,
+            };
         }
-        // Not confirmed: keep doubling the pilot and plan again.
+        let first_look = previous.is_none();
+        previous = Some((points, variance));
+        let target = rule.planning_target(&estimate);
+        // Two looks at least, so that the rate is measured.
+        next = (2 * points, runs.len() as u64);
+        if !(target > 0.0) || !variance.is_finite() || first_look {
+            planned = false;
+            continue;
+        }
+        let basis = VarianceBasis {
+            points,
+            variance,
+            degrees_of_freedom: runs.len() as u64 - 1,
+        };
+        match plan_final(z, target, &basis, rate, runs.len() as u64) {
+            // Keep doubling the pilot until it is at least a quarter of the planned size: the
+            // rate and the variance are measured near where they are used.
+            Some(plan) if planned || plan.points <= 2 * points => {
+                next = (plan.points, plan.replicates);
+                planned = true;
+            }
+            _ => planned = false,
+        }
     }
 }
 
-/// The t-estimate over replicate means under the rule's non-finite policy.
+/// The t-estimate over the replicates' means under the rule's non-finite policy.
 #[cfg(feature = "alloc")]
-fn replicate_estimate(
-    accumulators: &[Accumulator],
-    rule: &StoppingRule,
-) -> Result<Estimate, EstimateError> {
+fn replicate_estimate_of<S>(runs: &[(S, Accumulator)], rule: &StoppingRule) -> Estimate {
     let mut means = Accumulator::new();
     let mut non_finite = 0;
-    for accumulator in accumulators {
+    for (_, accumulator) in runs {
         means.push(accumulator.estimate_with(rule.non_finite).value);
         non_finite += accumulator.non_finite_count();
     }
     let mut estimate = means.estimate_with(rule.non_finite);
     estimate.non_finite = non_finite;
-    Ok(estimate)
+    estimate
+}
+
+/// A per-replicate variance measured at `points` points, with its degrees of freedom.
+#[cfg(feature = "alloc")]
+struct VarianceBasis {
+    points: u64,
+    variance: f64,
+    degrees_of_freedom: u64,
+}
+
+#[cfg(feature = "alloc")]
+impl VarianceBasis {
+    /// The predicted per-replicate variance at `points` points, V·(m/points)^β.
+    fn at(&self, points: u64, rate: f64) -> f64 {
+        self.variance * libm::pow(self.points as f64 / points as f64, rate)
+    }
+}
+
+/// A planned final size: `replicates` replicates of `points` points each.
+#[cfg(feature = "alloc")]
+#[derive(Clone, Copy, Debug)]
+struct FinalPlan {
+    points: u64,
+    replicates: u64,
+}
+
+#[cfg(feature = "alloc")]
+impl FinalPlan {
+    fn calls(&self) -> u64 {
+        self.points.saturating_mul(self.replicates)
+    }
+}
+
+/// The cheapest final size that meets `target`: over m_f = 2^k times the basis' points and
+/// R_f ≥ `minimum` replicates (the replicates there are), the least R_f·m_f with
+/// z·σ·(1 + 1/√(2ν))/√R_f ≤ target, σ² the basis extrapolated to m_f at the rate β (ν its
+/// degrees of freedom). The replicates there are only grow, so the cheapest final size is the
+/// cheapest step to it. On ties the larger m_f. At most 16× the minimum replicates; `None` if
+/// nothing fits in 2³² points per replicate.
+#[cfg(feature = "alloc")]
+fn plan_final(
+    z: f64,
+    target: f64,
+    basis: &VarianceBasis,
+    rate: f64,
+    minimum: u64,
+) -> Option<FinalPlan> {
+    let inflation = sigma_inflation(basis.degrees_of_freedom);
+    let scale = (z * inflation / target) * (z * inflation / target);
+    let mut best: Option<FinalPlan> = None;
+    let mut points = basis.points;
+    while points <= 1 << 32 {
+        let wanted = libm::ceil(scale * basis.at(points, rate));
+        if wanted.is_finite() && wanted <= (16 * minimum) as f64 {
+            let plan = FinalPlan {
+                points,
+                replicates: (wanted as u64).max(minimum),
+            };
+            if best.is_none_or(|b| plan.calls() <= b.calls()) {
+                best = Some(plan);
+            }
+            if plan.replicates == minimum {
+                break;
+            }
+        }
+        points = points.checked_mul(2)?;
+    }
+    best
 }

@@ -117,7 +117,6 @@ fn rqmc_study<F: Float>(
         ..StoppingRule::new(0.0, relative_tolerance).unwrap()
     };
     let (mut within, mut calls) = (0, 0.0);
-    let mut histogram = std::collections::BTreeMap::new();
     for seed in 0..runs {
         let mut estimator = UniformBox::new([F::ZERO; 3], [F::ONE; 3], integrand).unwrap();
         let result = run_replicated_until(
@@ -129,9 +128,7 @@ fn rqmc_study<F: Float>(
         .unwrap();
         within += u64::from((result.estimate.value - truth).abs() <= relative_tolerance * truth);
         calls += result.calls as f64;
-        *histogram.entry(result.calls).or_insert(0u32) += 1;
     }
-    println!("{histogram:?}");
     // The oracle: the smallest power of 2 points per replicate that meets the target in 95%.
     let mut points = 16u64;
     loop {
@@ -167,16 +164,25 @@ fn rqmc_study<F: Float>(
 
 #[test]
 #[cfg_attr(debug_assertions, ignore)]
-fn adaptive_rqmc_holds_its_tolerance() {
+fn adaptive_rqmc_holds_its_tolerance_near_the_oracle_size() {
+    // The pilot's replicates are extended to the planned size (Stein's two stages) and the
+    // replicate count is the fine-grained knob: ≤ 1.5× the oracle's calls in f32 and f64 (the
+    // fresh final batch of power-of-2 points cost 1.64× at 10⁻³).
     let runs = 1000;
     for tolerance in [1e-3, 1e-4] {
-        let (within, calls, points, oracle) = rqmc_study::<f64>(runs, tolerance, 8);
-        println!(
-            "RQMC e^(x+yz) f64 tol {tolerance:e}: within {within}/{runs} (z = {:.2}), calls {calls:.0} = {:.3} × oracle {oracle} ({points} per replicate)",
-            binomial_z(within, runs),
-            calls / oracle
-        );
-        assert!(binomial_z(within, runs) >= -3.09);
+        let results = [
+            ("f64", rqmc_study::<f64>(runs, tolerance, 8)),
+            ("f32", rqmc_study::<f32>(runs, tolerance, 8)),
+        ];
+        for (precision, (within, calls, points, oracle)) in results {
+            println!(
+                "RQMC e^(x+yz) {precision} tol {tolerance:e}: within {within}/{runs} (z = {:.2}), calls {calls:.0} = {:.3} × oracle {oracle} ({points} per replicate)",
+                binomial_z(within, runs),
+                calls / oracle
+            );
+            assert!(binomial_z(within, runs) >= -3.09);
+            assert!(calls <= 1.5 * oracle);
+        }
     }
 }
 
@@ -204,4 +210,39 @@ fn a_run_reports_its_calls_and_stays_near_the_oracle_size() {
     let result = run_until(&mut estimator, &mut Pcg32::new(1, 2), &rule).unwrap();
     assert!(result.converged);
     assert!(result.calls <= 1024, "{result:?}");
+}
+
+#[test]
+fn adaptive_rqmc_reuses_the_pilot_and_stays_near_the_oracle() {
+    // ∫ e^(x+yz) at relative 10⁻³ with 8 Owen-scrambled Sobol replicates: the oracle is 128
+    // points per replicate (1024 calls). A fresh final batch after a 256-call pilot spent 1.64×
+    // on average; extending the pilot's replicates spends about 1.3× (mean over 100 seeds
+    // ≤ 1.5×; its standard error is about 0.04).
+    use mc_qmc::{Sequence, Sobol, SobolScramble, replicate_seed};
+    let rule = StoppingRule {
+        batch_size: 16,
+        ..StoppingRule::new(0.0, 1e-3).unwrap()
+    };
+    let mut calls = 0;
+    for seed in 0..100 {
+        let mut estimator = UniformBox::new([0.0f64; 3], [1.0; 3], |p: &[f64; 3]| {
+            (p[0] + p[1] * p[2]).exp()
+        })
+        .unwrap();
+        let result = run_replicated_until(
+            &mut estimator,
+            |r| Sequence::strict(Sobol::new(SobolScramble::Owen, replicate_seed(seed, r))),
+            8,
+            &rule,
+        )
+        .unwrap();
+        assert!(result.converged);
+        assert!(result.estimate.samples >= 8);
+        // Every call is in the final estimate: R_f replicates of the same power of 2.
+        let points = result.calls / result.estimate.samples;
+        assert_eq!(points * result.estimate.samples, result.calls);
+        assert!(points.is_power_of_two(), "{result:?}");
+        calls += result.calls;
+    }
+    assert!(calls as f64 / 100.0 <= 1.5 * 1024.0, "{calls}");
 }

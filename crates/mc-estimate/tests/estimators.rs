@@ -500,7 +500,8 @@ fn adaptive_replicated_doubles_and_converges() {
     )
     .unwrap();
     assert!(result.converged);
-    assert_eq!(result.estimate.degrees_of_freedom, 15);
+    // At least the 16 replicates asked for: the plan may add replicates (the fine-grained knob).
+    assert!(result.estimate.degrees_of_freedom >= 15);
     assert!(within_5_sigma(&result.estimate, 1.0 / 3.0));
     // The critical value is computed once per run; the reported half-width is still exactly
     // the estimate's own.
