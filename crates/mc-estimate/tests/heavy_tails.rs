@@ -56,6 +56,66 @@ fn skewness_is_the_adjusted_sample_skewness_of_the_replicate_means() {
     assert!(flat.skewness.is_nan() && flat.is_fragile());
 }
 
+/// Replicate r's source: coordinates 0 and (r + 1)/4 at even and odd indices.
+struct Alternating {
+    high: f64,
+    index: u64,
+}
+impl UniformSource<f64> for Alternating {
+    fn start_sample(&mut self, index: u64) {
+        self.index = index;
+    }
+    fn next_1d(&mut self) -> f64 {
+        if self.index.is_multiple_of(2) {
+            0.0
+        } else {
+            self.high
+        }
+    }
+}
+
+#[test]
+fn variance_spread_is_the_largest_term_variance_over_their_mean() {
+    // Two points per replicate, 0 and h_r = (r + 1)/4: s_r² = h_r²/2 ∝ 1, 4, 9, so the spread
+    // is 9·3/14.
+    let mut estimator = UniformInterval::new(0.0f64, 1.0, |x: f64| x).unwrap();
+    let report = replicated_with_diagnostics(
+        &mut estimator,
+        |r| Alternating {
+            high: (r + 1) as f64 / 4.0,
+            index: 0,
+        },
+        3,
+        2,
+        NonFinitePolicy::Reject,
+    )
+    .unwrap();
+    assert!(
+        (report.variance_spread - 27.0 / 14.0).abs() <= 1e-12,
+        "{report:?}"
+    );
+    assert!(report.has_unstable_variance() && report.is_fragile() && !report.is_trustworthy());
+    // Exact replicates agree; one point per replicate has no term variance to compare.
+    let exact = replicated_with_diagnostics(
+        &mut estimator,
+        |_| Constant(0.5),
+        4,
+        3,
+        NonFinitePolicy::Reject,
+    )
+    .unwrap();
+    assert_eq!(exact.variance_spread, 1.0);
+    let single = replicated_with_diagnostics(
+        &mut estimator,
+        |r| Constant(r as f64 / 8.0),
+        4,
+        1,
+        NonFinitePolicy::Reject,
+    )
+    .unwrap();
+    assert!(single.variance_spread.is_nan() && single.has_unstable_variance());
+}
+
 /// The fraction of 200 seeds whose 8 replicates of 512 Owen-scrambled Sobol points are flagged
 /// fragile, and the fraction whose t-interval covers `truth`.
 fn fragile_and_covered(truth: f64, f: impl Fn(f64) -> f64 + Copy) -> (f64, f64) {
@@ -104,4 +164,53 @@ fn the_diagnostic_flags_heavy_tails_and_not_smooth_integrands() {
     assert!(smooth_covered >= 0.9);
     assert!(edge_covered <= 0.9 && call_covered <= 0.93);
     let _ = f64::ZERO;
+}
+
+/// The fraction of 200 seeds (8 replicates of `points` Owen-scrambled Sobol points) whose term
+/// variances disagree ([`ReplicatedEstimate::has_unstable_variance`]), and whose interval is
+/// flagged fragile.
+fn unstable(points: u64, f: impl Fn(f64) -> f64 + Copy) -> (f64, f64) {
+    let (mut unstable, mut fragile) = (0, 0);
+    for seed in 0..200u64 {
+        let mut estimator = UniformInterval::new(0.0f64, 1.0, f).unwrap();
+        let report = replicated_with_diagnostics(
+            &mut estimator,
+            |r| {
+                Sequence::strict(Sobol::new(
+                    SobolScramble::Owen,
+                    mc_qmc::replicate_seed(seed, r),
+                ))
+            },
+            8,
+            points,
+            NonFinitePolicy::Reject,
+        )
+        .unwrap();
+        unstable += u32::from(report.has_unstable_variance());
+        fragile += u32::from(report.is_fragile());
+        assert_eq!(report.is_trustworthy(), !report.is_fragile());
+    }
+    (f64::from(unstable) / 200.0, f64::from(fragile) / 200.0)
+}
+
+#[test]
+fn infinite_variance_is_flagged_and_smooth_integrands_are_not() {
+    // Measured (200 seeds, 8 replicates): x^(−1/2) is flagged in 97%, 96%, 91% of runs at 128,
+    // 512, 2048 points; e^x and a peak 1/(0.01 + (x − 0.3)²) never (their spread is 1.00x).
+    // The finite-variance heavy tails, whose t-intervals also under-cover, are flagged in 81%,
+    // 53%, 32% (x^(−1/4)) and 92%, 67%, 29% (call payoff after Φ⁻¹) of runs.
+    for points in [128, 1024] {
+        let (edge, edge_fragile) = unstable(points, |x: f64| 1.0 / x.sqrt());
+        let (smooth, _) = unstable(points, |x: f64| x.exp());
+        let (peak, _) = unstable(points, |x: f64| 1.0 / (0.01 + (x - 0.3) * (x - 0.3)));
+        println!(
+            "{points} points: unstable variance x^(-1/2) {edge} (fragile {edge_fragile}), e^x {smooth}, peak {peak}"
+        );
+        assert!(
+            edge >= 0.85 && edge_fragile >= edge,
+            "{edge} {edge_fragile}"
+        );
+        assert_eq!(smooth, 0.0);
+        assert_eq!(peak, 0.0);
+    }
 }
