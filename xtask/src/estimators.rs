@@ -16,11 +16,11 @@ use mc_estimate::{
     Antithetic, ControlVariate, DirectLighting, EnvironmentLight, Estimate, Estimator,
     ImportanceSampled, Light, LightingStrategy, MisHeuristic, NonFinitePolicy, PolygonSampling,
     RectangleLight, SphereLight, StoppingRule, StratifiedInterval, TriangleLight, UniformBox,
-    UniformInterval, replicated, run_replicated_until, run_until,
+    UniformInterval, replicated, replicated_with_diagnostics, run_replicated_until, run_until,
 };
 use mc_hemisphere::LatLong;
 use mc_inversion::{Exponential, StandardNormal};
-use mc_qmc::{Sequence, Sobol, SobolScramble};
+use mc_qmc::{OpenInterval, Sequence, Sobol, SobolScramble, replicate_seed};
 use mc_rng::Pcg32;
 use statrs::function::erf::erfc;
 
@@ -191,6 +191,55 @@ fn calibrate_adaptive<F: Float>(
             band_p_value(mean, 0.0, 1.5, spread / s.sqrt()),
         ),
     ]
+}
+
+/// Replicate `replicate` of an RQMC run with seed `run_seed`: a strict Owen-scrambled Sobol
+/// sequence (an error becomes NaN terms, never a silent fallback), scrambled by
+/// [`replicate_seed`].
+fn owen_replicate(run_seed: u64, replicate: u64) -> Sequence<Sobol> {
+    Sequence::strict(Sobol::new(
+        SobolScramble::Owen,
+        replicate_seed(run_seed, replicate),
+    ))
+}
+
+/// [`owen_replicate`] with every coordinate in the open interval (0, 1).
+fn open_owen_replicate(run_seed: u64, replicate: u64) -> Sequence<OpenInterval<Sobol>> {
+    Sequence::strict(OpenInterval::new(Sobol::new(
+        SobolScramble::Owen,
+        replicate_seed(run_seed, replicate),
+    )))
+}
+
+/// The row of a diagnostic's flag rate over `seeds` runs of `flagged(seed)`: H₀ is
+/// P(flagged) ≥ `bound` (`at_least`) or ≤ `bound`; the one-sided binomial (normal) tail.
+fn flag_rate<F: Float>(
+    name: &str,
+    params: &str,
+    test: &str,
+    seeds: u64,
+    bound: f64,
+    at_least: bool,
+    mut flagged: impl FnMut(u64) -> bool,
+) -> Row {
+    let hits = (0..seeds).filter(|&s| flagged(s)).count();
+    let s = seeds as f64;
+    let fraction = hits as f64 / s;
+    let sigma = (bound * (1.0 - bound) / s).sqrt();
+    let p_value = if at_least {
+        band_p_value(fraction, bound, 1.0, sigma)
+    } else {
+        band_p_value(fraction, 0.0, bound, sigma)
+    };
+    row(
+        name,
+        params,
+        F::NAME,
+        test.into(),
+        seeds as usize,
+        fraction,
+        p_value,
+    )
 }
 
 /// Every estimator configuration's rows in precision `F`.
@@ -383,12 +432,7 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
                 .expect("valid");
                 replicated(
                     &mut estimator,
-                    |r| {
-                        Sequence::strict(Sobol::new(
-                            SobolScramble::Owen,
-                            mc_rng::mix64(base ^ s) ^ r,
-                        ))
-                    },
+                    |r| owen_replicate(replicate_seed(base, s), r),
                     8,
                     256,
                 )
@@ -426,16 +470,16 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
         ));
     }
     if keep("adaptive-rqmc") {
-        // 8 Owen-scrambled Sobol replicates on ∫ e^(x+yz) at relative 10⁻³. Only the
-        // within-tolerance row: against the smallest fixed power-of-2 size (128 points per
-        // replicate) the run spends about 1.6× the calls, above the 1.5× of the plain row.
+        // 8 Owen-scrambled Sobol replicates on ∫ e^(x+yz) at relative 10⁻³, against the smallest
+        // fixed power-of-2 size that meets the tolerance in 95% of runs: 128 points per
+        // replicate (64 meets it in about 70% of runs), 1024 calls.
         let base = stream("adaptive-rqmc");
         let truth = (e - 1.0) * 1.317_902_151_454_403_8;
         let rule = StoppingRule {
             batch_size: 16,
             ..StoppingRule::new(0.0, 1e-3).expect("valid")
         };
-        let mut within = calibrate_adaptive::<F>(
+        rows.extend(calibrate_adaptive::<F>(
             "adaptive-rqmc",
             "∫ e^(x+yz) on [0,1]³, 8 scrambles, run_replicated_until at relative 1e-3",
             seeds,
@@ -448,12 +492,7 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
                 .expect("valid");
                 let result = run_replicated_until(
                     &mut estimator,
-                    |r| {
-                        Sequence::strict(Sobol::new(
-                            SobolScramble::Owen,
-                            mc_rng::mix64(base ^ s) ^ r,
-                        ))
-                    },
+                    |r| owen_replicate(replicate_seed(base, s), r),
                     8,
                     &rule,
                 )
@@ -463,9 +502,7 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
                     result.calls,
                 )
             },
-        );
-        within.truncate(1);
-        rows.extend(within);
+        ));
     }
     // Heavy tails and singularities (issue 16). The call payoff (e^Z − 1)⁺ with Z = Φ⁻¹(u) has
     // E = e^(1/2)Φ(1) − 1/2; ∫₀¹ x^(−1/4) = 4/3 (finite variance 2/9, infinite fourth moment);
@@ -533,45 +570,110 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
             },
         ));
     }
-    // Today's RQMC t-interval on heavy tails: known under-coverage (issue 16, not yet fixed).
-    // Kept as must-be-rejected rows, so the suite shows the coverage and notices a fix.
-    for (name, params, truth, singular) in [
+    // The RQMC t-interval on heavy tails: known under-coverage (issue 16). The replicate means
+    // are right-skewed, each replicate's mean dominated by its one point in the extreme cell, and
+    // no interval over 8 replicates studied reaches [0.93, 0.97] without widening smooth
+    // integrands' intervals far beyond 10% (bootstrap-t: 0.91–0.92 at +14% on eˣ; 32 replicates
+    // of a quarter of the points: 0.91 at 3.5× the width). Kept as must-be-rejected rows, so the
+    // suite shows the coverage and notices a fix. The call payoff takes its uniforms in the open
+    // interval (OpenInterval), as an integrand composed with Φ⁻¹ should.
+    for (name, params, truth, integrand) in [
         (
             "rqmc-edge-singularity",
-            "∫₀¹ x^(−1/2), 8 scrambles × 512 (known under-coverage)",
+            "∫₀¹ x^(−1/2), 8 scrambles × 512 (infinite variance: known under-coverage)",
             2.0,
-            true,
+            0u8,
+        ),
+        (
+            "rqmc-quarter-root-singularity",
+            "∫₀¹ x^(−1/4), 8 scrambles × 512 (known under-coverage)",
+            4.0 / 3.0,
+            1,
         ),
         (
             "rqmc-call-payoff",
-            "(e^Z − 1)⁺, Z = Φ⁻¹(u), 8 scrambles × 512 (known under-coverage)",
+            "(e^Z − 1)⁺, Z = Φ⁻¹(u), u open, 8 scrambles × 512 (known under-coverage)",
             call_truth,
-            false,
+            2,
         ),
     ] {
         if keep(name) {
             let base = stream(name);
+            let f = move |x: F| match integrand {
+                0 => F::ONE / x.sqrt(),
+                1 => F::ONE / x.sqrt().sqrt(),
+                _ => call(x),
+            };
             let mut coverage = calibrate::<F>(name, params, truth, seeds, base, false, |s| {
-                let integrand = |x: F| {
-                    if singular { F::ONE / x.sqrt() } else { call(x) }
-                };
-                replicated(
-                    &mut UniformInterval::new(F::ZERO, F::ONE, integrand).expect("valid"),
-                    |r| {
-                        Sequence::strict(Sobol::new(
-                            SobolScramble::Owen,
-                            mc_rng::mix64(base ^ s) ^ r,
-                        ))
-                    },
-                    8,
-                    512,
-                )
+                let mut estimator = UniformInterval::new(F::ZERO, F::ONE, f).expect("valid");
+                if integrand == 2 {
+                    replicated(
+                        &mut estimator,
+                        |r| open_owen_replicate(replicate_seed(base, s), r),
+                        8,
+                        512,
+                    )
+                } else {
+                    replicated(
+                        &mut estimator,
+                        |r| owen_replicate(replicate_seed(base, s), r),
+                        8,
+                        512,
+                    )
+                }
                 .expect("positive counts")
             });
             coverage.truncate(1);
             coverage[0].mutant = true;
             rows.extend(coverage);
         }
+    }
+    // The diagnostic that says so: the replicates' term variances disagree (variance_spread
+    // > 1.25) for an integrand of infinite variance, and never for a smooth one.
+    if keep("rqmc-unstable-variance") {
+        let base = stream("rqmc-unstable-variance");
+        let singular = |x: F| F::ONE / x.sqrt();
+        rows.push(flag_rate::<F>(
+            "rqmc-unstable-variance",
+            "∫₀¹ x^(−1/2), 8 scrambles × 512: has_unstable_variance",
+            "P(flagged) ≥ 0.85 (one-sided binomial)",
+            seeds,
+            0.85,
+            true,
+            |s| {
+                let mut estimator = UniformInterval::new(F::ZERO, F::ONE, singular).expect("valid");
+                replicated_with_diagnostics(
+                    &mut estimator,
+                    |r| owen_replicate(replicate_seed(base, s), r),
+                    8,
+                    512,
+                    NonFinitePolicy::Reject,
+                )
+                .expect("positive counts")
+                .has_unstable_variance()
+            },
+        ));
+        let smooth = |x: F| x.exp();
+        rows.push(flag_rate::<F>(
+            "rqmc-unstable-variance",
+            "∫₀¹ eˣ, 8 scrambles × 512: has_unstable_variance",
+            "P(flagged) ≤ 0.01 (one-sided binomial)",
+            seeds,
+            0.01,
+            false,
+            |s| {
+                let mut estimator = UniformInterval::new(F::ZERO, F::ONE, smooth).expect("valid");
+                replicated_with_diagnostics(
+                    &mut estimator,
+                    |r| owen_replicate(replicate_seed(base ^ 1, s), r),
+                    8,
+                    512,
+                    NonFinitePolicy::Reject,
+                )
+                .expect("positive counts")
+                .has_unstable_variance()
+            },
+        ));
     }
     if keep("stratified-interval") {
         let base = stream("stratified-interval");
