@@ -446,6 +446,10 @@ where
         match plan_final(z, target, &basis, rate, runs.len() as u64) {
             // Keep doubling the pilot until it is at least a quarter of the planned size: the
             // rate and the variance are measured near where they are used.
+            // After a failed confirmation, a plan of no more than there is (the plan says it would
+            // pass) doubles the points instead, so that every planned step adds terms.
+            Some(plan)
+                if planned && plan.points == points && plan.replicates == runs.len() as u64 => {}
             Some(plan) if planned || plan.points <= 2 * points => {
                 next = (plan.points, plan.replicates);
                 planned = true;
@@ -504,8 +508,11 @@ impl FinalPlan {
 /// R_f ≥ `minimum` replicates (the replicates there are), the least R_f·m_f with
 /// z·σ·(1 + 1/√(2ν))/√R_f ≤ target, σ² the basis extrapolated to m_f at the rate β (ν its
 /// degrees of freedom). The replicates there are only grow, so the cheapest final size is the
-/// cheapest step to it. On ties the larger m_f. At most 16× the minimum replicates; `None` if
-/// nothing fits in 2³² points per replicate.
+/// cheapest step to it. On ties the larger m_f. Fewer than 2× the minimum replicates: with
+/// β ≥ 1, 2R_f replicates of m_f points never beat R_f of 2m_f, so the cap loses nothing when
+/// the rate is right, and when the pilot underestimates it (a pre-asymptotic rate near 1) it
+/// keeps the plan from buying many replicates of few points instead of growing the pilot and
+/// measuring the rate again. `None` if nothing fits in 2³² points per replicate.
 #[cfg(feature = "alloc")]
 fn plan_final(
     z: f64,
@@ -520,7 +527,7 @@ fn plan_final(
     let mut points = basis.points;
     while points <= 1 << 32 {
         let wanted = libm::ceil(scale * basis.at(points, rate));
-        if wanted.is_finite() && wanted <= (16 * minimum) as f64 {
+        if wanted.is_finite() && wanted < (2 * minimum) as f64 {
             let plan = FinalPlan {
                 points,
                 replicates: (wanted as u64).max(minimum),

@@ -121,7 +121,12 @@ fn rqmc_study<F: Float>(
         let mut estimator = UniformBox::new([F::ZERO; 3], [F::ONE; 3], integrand).unwrap();
         let result = run_replicated_until(
             &mut estimator,
-            |r| Sequence::new(Sobol::new(SobolScramble::Owen, mc_rng::mix64(seed) ^ r)),
+            |r| {
+                Sequence::new(Sobol::new(
+                    SobolScramble::Owen,
+                    mc_qmc::replicate_seed(seed, r),
+                ))
+            },
             replicates,
             &rule,
         )
@@ -140,7 +145,7 @@ fn rqmc_study<F: Float>(
                 |r| {
                     Sequence::new(Sobol::new(
                         SobolScramble::Owen,
-                        mc_rng::mix64((seed + 1) << 40) ^ r,
+                        mc_qmc::replicate_seed(!seed, r),
                     ))
                 },
                 replicates,
@@ -216,7 +221,7 @@ fn a_run_reports_its_calls_and_stays_near_the_oracle_size() {
 fn adaptive_rqmc_reuses_the_pilot_and_stays_near_the_oracle() {
     // ∫ e^(x+yz) at relative 10⁻³ with 8 Owen-scrambled Sobol replicates: the oracle is 128
     // points per replicate (1024 calls). A fresh final batch after a 256-call pilot spent 1.64×
-    // on average; extending the pilot's replicates spends about 1.3× (mean over 100 seeds
+    // on average; extending the pilot's replicates spends about 1.2× (mean over 100 seeds
     // ≤ 1.5×; its standard error is about 0.04).
     use mc_qmc::{Sequence, Sobol, SobolScramble, replicate_seed};
     let rule = StoppingRule {
@@ -245,4 +250,26 @@ fn adaptive_rqmc_reuses_the_pilot_and_stays_near_the_oracle() {
         calls += result.calls;
     }
     assert!(calls as f64 / 100.0 <= 1.5 * 1024.0, "{calls}");
+}
+
+#[test]
+fn adaptive_rqmc_stops_where_the_pilot_already_suffices() {
+    // An exact integrand: two pilot looks (16 then 32 points per replicate) measure a zero
+    // variance, the plan is the pilot itself, and it confirms without another term.
+    use mc_qmc::{Sequence, Sobol, SobolScramble, replicate_seed};
+    let rule = StoppingRule {
+        batch_size: 16,
+        ..StoppingRule::new(0.0, 1e-3).unwrap()
+    };
+    let mut estimator = UniformBox::new([0.0f64; 2], [1.0; 2], |_p: &[f64; 2]| 2.5).unwrap();
+    let result = run_replicated_until(
+        &mut estimator,
+        |r| Sequence::strict(Sobol::new(SobolScramble::Owen, replicate_seed(4, r))),
+        8,
+        &rule,
+    )
+    .unwrap();
+    assert!(result.converged);
+    assert_eq!(result.calls, 32 * 8);
+    assert_eq!(result.estimate.value, 2.5);
 }

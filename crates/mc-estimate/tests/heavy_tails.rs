@@ -124,7 +124,12 @@ fn fragile_and_covered(truth: f64, f: impl Fn(f64) -> f64 + Copy) -> (f64, f64) 
         let mut estimator = UniformInterval::new(0.0f64, 1.0, f).unwrap();
         let report = replicated_with_diagnostics(
             &mut estimator,
-            |r| Sequence::strict(Sobol::new(SobolScramble::Owen, mc_rng::mix64(seed) ^ r)),
+            |r| {
+                Sequence::strict(Sobol::new(
+                    SobolScramble::Owen,
+                    mc_qmc::replicate_seed(seed, r),
+                ))
+            },
             8,
             512,
             NonFinitePolicy::Reject,

@@ -6,7 +6,8 @@
 //! scenes of `../shared/REFERENCE.md`), the RMSE over R independent replicates at
 //! N = 2⁴ … 2²⁰ and the wall time per estimate; then the log–log slope, the time to reach 10⁻³
 //! relative RMSE, the efficiency 1/(MSE·time), and an adaptive RQMC run with a t-interval over
-//! scrambles. Writes `target/bench/report.md` and two SVG plots per problem.
+//! scrambles, with its calls against the oracle fixed sample size. Writes
+//! `target/bench/report.md` and two SVG plots per problem.
 //!
 //! Options: `--quick` (N ≤ 2¹⁴), `--smoke` (N ≤ 2⁶, R = 4: exercises every path in seconds,
 //! its figures mean nothing), `--replicates R`, `--max-log2 K`, `--seed S`, `--out DIR`.
@@ -29,7 +30,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use montecarlo::estimate::{Accumulator, Estimator, StoppingRule, run_replicated_until, run_until};
+use montecarlo::estimate::{
+    Accumulator, Estimator, StoppingRule, replicated, run_replicated_until, run_until,
+};
 
 use problems::{Family, Genz, Scene};
 use report::{ProblemReport, slope, time_to_target};
@@ -181,6 +184,75 @@ struct AdaptiveRow {
     covered: usize,
     median_relative_error: f64,
     max_relative_error: f64,
+    /// Mean integrand calls per run (pilot and final, over every replicate).
+    mean_calls: f64,
+    /// The oracle: the smallest fixed sample size that meets the tolerance in 95% of runs
+    /// (see [`oracle_calls`]); `None` if it lies beyond the budget.
+    oracle_calls: Option<f64>,
+}
+
+impl AdaptiveRow {
+    /// Mean calls over the oracle's, as text ("—" without an oracle).
+    fn calls_over_oracle(&self) -> String {
+        self.oracle_calls.map_or("—".into(), |oracle| {
+            format!("{:.2}×", self.mean_calls / oracle)
+        })
+    }
+
+    /// The oracle's calls, as text.
+    fn oracle_text(&self) -> String {
+        self.oracle_calls
+            .map_or("beyond the budget".into(), |oracle| format!("{oracle:.0}"))
+    }
+}
+
+/// Relative tolerance of the adaptive runs.
+const ADAPTIVE_TOLERANCE: f64 = 1e-3;
+
+/// The smallest fixed sample size that meets the relative tolerance in 95% of runs: the size
+/// n with 1.96·RMSE(n) ≤ tolerance·|I| (the normal approximation of "|error| ≤ tolerance in
+/// 95% of runs"), in integrand calls. RQMC (`replicates` > 0): `replicates` Owen-scrambled
+/// Sobol replicates of m = 16, 32, 64, … points (powers of 2, as the run uses), the RMSE over
+/// `runs` (at least 8) independent fixed-size estimates with fresh scrambles. Plain MC: n =
+/// (1.96·σ/(tolerance·|I|))², σ from 2¹⁶ PCG32 terms. `None` beyond `budget` calls.
+fn oracle_calls(
+    genz: &Genz,
+    replicates: u64,
+    runs: usize,
+    budget: u64,
+    seed: u64,
+) -> Result<Option<f64>, String> {
+    let exact = genz.exact();
+    let target = ADAPTIVE_TOLERANCE * exact.abs() / 1.959_963_984_540_054;
+    if replicates == 0 {
+        let mut estimator = study::genz_box::<5>(genz);
+        let estimate =
+            estimator.estimate(&mut mc_rng::Pcg32::from_seed_and_index(seed, 0), 1 << 16);
+        let sigma = (estimate.variance_of_mean * estimate.samples as f64).sqrt();
+        let n = (sigma / target).powi(2).ceil();
+        return Ok((n <= budget as f64).then_some(n));
+    }
+    let runs = runs.max(8);
+    let mut points = 16u64;
+    while points * replicates <= budget {
+        let mut squared = 0.0;
+        for run in 0..runs {
+            let mut estimator = study::genz_box::<5>(genz);
+            let estimate = replicated(
+                &mut estimator,
+                |r| study::sobol_source(replicate_seed(seed, 5000 + run, points as usize, r)),
+                replicates,
+                points,
+            )
+            .map_err(|e| e.to_string())?;
+            squared += (estimate.value - exact).powi(2);
+        }
+        if (squared / runs as f64).sqrt() <= target {
+            return Ok(Some((points * replicates) as f64));
+        }
+        points *= 2;
+    }
+    Ok(None)
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -205,11 +277,11 @@ fn adaptive(
     plain: bool,
 ) -> Result<AdaptiveRow, String> {
     let exact = genz.exact();
-    let mut rule = StoppingRule::new(0.0, 1e-3).map_err(|e| e.to_string())?;
+    let mut rule = StoppingRule::new(0.0, ADAPTIVE_TOLERANCE).map_err(|e| e.to_string())?;
     rule.max_samples = budget;
     rule.batch_size = if plain { 4096 } else { 16 };
     let (mut times, mut points, mut errors) = (Vec::new(), Vec::new(), Vec::new());
-    let (mut converged, mut covered) = (0, 0);
+    let (mut converged, mut covered, mut calls) = (0, 0, 0u64);
     for run in 0..runs {
         let mut estimator = Counting {
             inner: study::genz_box::<5>(genz),
@@ -234,7 +306,15 @@ fn adaptive(
         errors.push(error / exact.abs());
         converged += usize::from(result.converged);
         covered += usize::from(error <= result.half_width);
+        calls += result.calls;
     }
+    let oracle = oracle_calls(
+        genz,
+        if plain { 0 } else { replicates },
+        runs,
+        budget,
+        seed ^ 0x0dac1e,
+    )?;
     Ok(AdaptiveRow {
         problem: format!("Genz {} d=5", genz.family.name()),
         method: if plain {
@@ -250,6 +330,8 @@ fn adaptive(
         covered,
         median_relative_error: median(&mut errors.clone()),
         max_relative_error: errors.iter().copied().fold(0.0, f64::max),
+        mean_calls: calls as f64 / runs as f64,
+        oracle_calls: oracle,
     })
 }
 
@@ -457,12 +539,14 @@ fn summary(reports: &[ProblemReport], adaptive_rows: &[AdaptiveRow]) -> String {
     for a in adaptive_rows {
         let _ = writeln!(
             out,
-            "  - {} / {}: median {} (p90 {}), median {} points, converged {}/{}, truth inside the interval {}/{}, median |error|/I {:.2e}, max {:.2e}",
+            "  - {} / {}: median {} (p90 {}), median {} points, calls {} the oracle's {}, converged {}/{}, truth inside the interval {}/{}, median |error|/I {:.2e}, max {:.2e}",
             a.problem,
             a.method,
             report::seconds(a.median_seconds),
             report::seconds(a.p90_seconds),
             a.median_points,
+            a.calls_over_oracle(),
+            a.oracle_text(),
             a.converged,
             a.runs,
             a.covered,
@@ -523,19 +607,26 @@ fn render(
     let _ = writeln!(md, "## Adaptive runs (d = 5)\n");
     let _ = writeln!(
         md,
-        "| problem | method | runs | median time | p90 time | median points | converged | truth inside 95% interval | median rel. error | max rel. error |"
+        "Calls against the oracle: the oracle is the smallest fixed sample size that meets the relative tolerance 10⁻³ in 95% of runs (1.96·RMSE ≤ 10⁻³·|I|): for RQMC, the same number of replicates with the smallest power-of-2 points each, its RMSE measured over the same number of runs (at least 8) with fresh scrambles; for plain MC, (1.96·σ/(10⁻³·|I|))² with σ from 2¹⁶ terms. Mean calls count pilot and final points over every replicate.\n"
     );
-    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(
+        md,
+        "| problem | method | runs | median time | p90 time | median points | mean calls | oracle calls | calls / oracle | converged | truth inside 95% interval | median rel. error | max rel. error |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for a in adaptive_rows {
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} | {}/{} | {}/{} | {:.2e} | {:.2e} |",
+            "| {} | {} | {} | {} | {} | {} | {:.0} | {} | {} | {}/{} | {}/{} | {:.2e} | {:.2e} |",
             a.problem,
             a.method,
             a.runs,
             report::seconds(a.median_seconds),
             report::seconds(a.p90_seconds),
             a.median_points,
+            a.mean_calls,
+            a.oracle_text(),
+            a.calls_over_oracle(),
             a.converged,
             a.runs,
             a.covered,
