@@ -11,7 +11,7 @@
 //!   gives the p-value outside the band.
 //! - **z-score**: (mean of the S estimates − truth)/(spread/√S). H₀: unbiased; two-sided normal.
 
-use mc_core::{Float, Sampler, Vector3};
+use mc_core::{Float, Vector3};
 use mc_estimate::{
     Antithetic, ControlVariate, DirectLighting, EnvironmentLight, Estimate, Estimator,
     ImportanceSampled, Light, LightingStrategy, MisHeuristic, NonFinitePolicy, PolygonSampling,
