@@ -304,9 +304,10 @@ where
 }
 
 /// Randomized QMC until the rule is met: `replicates` independent sources (`make_source(r)`,
-/// r = 0, 1, …) are extended by doubling (batch, 2·batch, 4·batch, … points, so Sobol nets
-/// stay complete) while the pilot measures the replicate means' variance and its rate of decay
-/// in the number of points m, V(m) ∝ m^(−β) (β from the last two looks, kept in [1, 3]).
+/// r = 0, 1, …, e.g. Owen scrambles seeded by `mc_qmc::replicate_seed(seed, r)`) are extended
+/// by doubling (batch, 2·batch, 4·batch, … points, so Sobol nets stay complete) while the
+/// pilot measures the replicate means' variance and its rate of decay in the number of points
+/// m, V(m) ∝ m^(−β) (β from the last two looks, kept in [1, 3]).
 ///
 /// **The plan.** From the pilot, the cheapest final size R_f·m_f that meets the target: m_f a
 /// power-of-2 multiple of the first batch (a scrambled net loses its convergence between powers

@@ -5,12 +5,23 @@ use mc_core::{Float, UniformSource};
 use crate::{Accumulator, Estimate, EstimateError, Estimator, NonFinitePolicy};
 
 /// Runs `estimator` on `replicates` independent randomizations of a point set
-/// (`make_source(r)` gives replicate r's source, e.g. an Owen scramble with seed r) with
+/// (`make_source(r)` gives replicate r's source, e.g. an Owen scramble seeded by
+/// `mc_qmc::replicate_seed(seed, r)`, which derives every replicate's scramble from one seed
+/// without the collisions of hand-made seeds such as `seed + r`) with
 /// `samples_per_replicate` points each, and treats the R replicate means as i.i.d.:
 /// the value is their mean, the error a Student-t interval on R − 1 degrees of freedom.
 /// This is the error bar that stays honest for QMC, where points within one replicate are
 /// not independent. Zero replicates or zero points give the estimate of 0 samples (value 0,
 /// variance +∞, [`Estimate::is_trustworthy`] false), as `estimate(source, 0)` does everywhere.
+///
+/// ```
+/// use mc_estimate::{replicated, UniformInterval};
+/// use mc_qmc::{replicate_seed, Sequence, Sobol, SobolScramble};
+/// let mut estimator = UniformInterval::new(0.0f64, 1.0, |x: f64| x.exp()).unwrap();
+/// let scramble = |r| Sequence::strict(Sobol::new(SobolScramble::Owen, replicate_seed(2026, r)));
+/// let estimate = replicated(&mut estimator, scramble, 8, 256).unwrap();
+/// assert!((estimate.value - (1f64.exp() - 1.0)).abs() <= 6.0 * estimate.standard_error());
+/// ```
 ///
 /// Sources that are QMC sequences should be built to fail rather than fall back when the
 /// estimator needs more dimensions or points than the set has (`mc_qmc::Sequence::strict`):

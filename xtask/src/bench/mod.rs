@@ -669,3 +669,42 @@ fn render(
     }
     md
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_oracle_is_the_smallest_power_of_2_that_meets_the_tolerance() {
+        // Product peak d = 5, 8 replicates: the oracle is 8·2^k calls, and a budget one call
+        // short of it has none (every smaller power of 2 missed the RMSE target).
+        let genz = Genz::new(Family::ProductPeak, 5);
+        let oracle = oracle_calls(&genz, 8, 16, 1 << 20, 3)
+            .unwrap()
+            .expect("within the budget");
+        let points = oracle as u64 / 8;
+        assert!(points.is_power_of_two() && points >= 32, "{oracle}");
+        assert_eq!(
+            oracle_calls(&genz, 8, 16, oracle as u64 - 1, 3).unwrap(),
+            None
+        );
+        // Plain MC: (1.96·σ/(10⁻³·|I|))², far above RQMC's on this smooth integrand.
+        let plain = oracle_calls(&genz, 0, 16, u64::MAX, 3).unwrap().unwrap();
+        assert!(plain > 100.0 * oracle, "{plain} {oracle}");
+        let row = AdaptiveRow {
+            problem: String::new(),
+            method: String::new(),
+            runs: 1,
+            median_seconds: 0.0,
+            p90_seconds: 0.0,
+            median_points: 0,
+            converged: 0,
+            covered: 0,
+            median_relative_error: 0.0,
+            max_relative_error: 0.0,
+            mean_calls: 1.5 * oracle,
+            oracle_calls: Some(oracle),
+        };
+        assert_eq!(row.calls_over_oracle(), "1.50×");
+    }
+}
