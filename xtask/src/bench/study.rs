@@ -3,8 +3,8 @@
 
 use std::time::Instant;
 
-use mc_core::glam::DVec3;
 use mc_core::UniformSource;
+use mc_core::glam::DVec3;
 use mc_inversion::PiecewiseConstant1D;
 use mc_qmc::{Halton, HaltonScramble, LatinHypercube, Sequence, Sobol, SobolScramble, Stratified};
 use mc_rng::{Pcg32, mix64};
