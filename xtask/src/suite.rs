@@ -3,7 +3,6 @@
 
 use crate::registry::{CliFloat, Params, build};
 use mc_core::{Sampler, Vector3};
-use mc_inversion::ContinuousSampler;
 use mc_validate::Domain;
 use mc_validate::erased::{DynSampler, Point};
 use mc_validate::suite::{Case, Check};

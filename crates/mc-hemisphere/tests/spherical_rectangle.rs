@@ -18,7 +18,7 @@ mod common;
 use common::Hash;
 use common::light::*;
 use mc_core::glam::{DVec3, Vec3};
-use mc_core::{Float, Sampler, Vector3};
+use mc_core::{Float, Vector3};
 use mc_hemisphere::{EqualAreaSphere, Frame, SphericalRectangle, WarpError};
 
 struct RectangleCase {

@@ -2,7 +2,7 @@
 //! configurations f32 used to accept and then break at the edge uniforms.
 
 use mc_core::glam::Vec3;
-use mc_core::{Float, Sampler};
+use mc_core::Float;
 use mc_hemisphere::{SphericalRectangle, TriangleSurface};
 
 /// The uniforms of one axis: a grid, 0 and the smallest positive floats, the largest below 1,

@@ -8,7 +8,7 @@
 
 mod common;
 
-use mc_core::{Float, Sampler};
+use mc_core::Float;
 use mc_inversion::{
     ContinuousSampler, Exponential, Linear, PiecewiseLinear1D, Tent, TruncatedExponential,
 };

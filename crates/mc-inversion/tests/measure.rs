@@ -11,8 +11,8 @@ use common::uniform_grid;
 #[test]
 #[ignore = "prints the 2D and alias figures; run in release with --nocapture"]
 fn print_table_figures() {
-    use mc_core::{Sampler, Vector2};
-    use mc_inversion::{AliasTable, DiscreteSampler, PiecewiseConstant2D};
+    use mc_core::Vector2;
+    use mc_inversion::{AliasTable, PiecewiseConstant2D};
     #[rustfmt::skip]
     let values = [
         0.0, 0.0, 0.0, 0.0, 0.0,

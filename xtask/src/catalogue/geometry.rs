@@ -3,7 +3,7 @@
 
 use crate::registry::{Built, CliFloat, Params, list};
 use crate::suite::{Sizes, case};
-use mc_core::{Sampler, Vector3};
+use mc_core::Vector3;
 use mc_hemisphere::{
     EqualAreaSphere, LatLong, SphericalRectangle, SphericalTriangle, TriangleSurface,
     UniformTriangle,

@@ -4,7 +4,7 @@
 use crate::catalogue::hemisphere::sharp_lobe_domain;
 use crate::registry::{Built, CliFloat, Params, scalar, scalar_or};
 use crate::suite::{Sizes, case};
-use mc_core::{Sampler, Vector3};
+use mc_core::Vector3;
 use mc_scatter::{Beckmann, Ggx, HenyeyGreenstein, VonMisesFisher};
 use mc_validate::Domain;
 use mc_validate::erased::{DynSampler, Point};
