@@ -18,8 +18,8 @@
 mod common;
 
 use common::light::*;
-use mc_core::glam::DVec3;
 use mc_core::Float;
+use mc_core::glam::DVec3;
 use mc_hemisphere::{
     EqualAreaSphere, Frame, LatLong, SphericalTriangle, TriangleSurface, UniformTriangle,
     WarpError, area_to_solid_angle_pdf, solid_angle_to_area_pdf, solid_angle_to_uv_pdf,

@@ -1,8 +1,8 @@
 //! Regressions from the extreme-geometry stress rows (`xtask/src/stress/extreme/lights.rs`):
 //! configurations f32 used to accept and then break at the edge uniforms.
 
-use mc_core::glam::Vec3;
 use mc_core::Float;
+use mc_core::glam::Vec3;
 use mc_hemisphere::{SphericalRectangle, TriangleSurface};
 
 /// The uniforms of one axis: a grid, 0 and the smallest positive floats, the largest below 1,
