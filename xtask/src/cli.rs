@@ -148,6 +148,25 @@ pub fn suggestion<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>)
         .unwrap_or_default()
 }
 
+/// `text` with its words wrapped onto lines of at most `width` characters.
+fn wrap(text: &str, width: usize) -> String {
+    let mut out = String::new();
+    let mut line = 0;
+    for word in text.split_whitespace() {
+        let n = word.chars().count();
+        if line > 0 && line + 1 + n > width {
+            out.push('\n');
+            line = 0;
+        } else if line > 0 {
+            out.push(' ');
+            line += 1;
+        }
+        out.push_str(word);
+        line += n;
+    }
+    out
+}
+
 /// A parsed command line.
 #[derive(Clone, Debug, Default)]
 pub struct Parsed {
@@ -177,7 +196,7 @@ impl Command {
         if self.free_options.is_some() {
             usage.push_str(" [--PARAM VALUE]...");
         }
-        let mut text = format!("{usage}\n\n{}\n", self.about);
+        let mut text = format!("{usage}\n\n{}\n", wrap(self.about, 96));
         let line = |text: &mut String, left: String, help: &str| {
             let _ = writeln!(text, "  {left:<28} {help}");
         };
@@ -464,6 +483,13 @@ mod tests {
         ] {
             assert!(text.contains(needle), "missing `{needle}` in\n{text}");
         }
+    }
+
+    #[test]
+    fn about_is_wrapped() {
+        let text = wrap("a bb ccc dddd", 6);
+        assert_eq!(text, "a bb\nccc\ndddd");
+        assert_eq!(wrap("one", 2), "one");
     }
 
     #[test]
