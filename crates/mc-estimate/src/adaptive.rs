@@ -71,10 +71,15 @@ impl StoppingRule {
             && self.relative_tolerance >= 0.0
             && (self.absolute_tolerance > 0.0 || self.relative_tolerance > 0.0);
         if !tolerances_valid {
-            return Err(EstimateError::InvalidTolerance);
+            return Err(EstimateError::InvalidTolerance {
+                absolute: self.absolute_tolerance,
+                relative: self.relative_tolerance,
+            });
         }
         if !(self.confidence_level > 0.0 && self.confidence_level < 1.0) {
-            return Err(EstimateError::InvalidConfidenceLevel);
+            return Err(EstimateError::InvalidConfidenceLevel {
+                level: self.confidence_level,
+            });
         }
         if self.batch_size == 0 {
             return Err(EstimateError::ZeroCount {

@@ -4,45 +4,72 @@ use core::fmt;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum EstimateError {
-    /// A domain bound is NaN or infinite: dimension `dimension`, bounds `lower`, `upper`.
+    /// A domain bound is NaN or infinite, or their difference overflows, in dimension
+    /// `dimension`. Valid: both bounds finite, `upper − lower` finite.
     NonFiniteDomain {
         /// The offending dimension (0 for an interval).
         dimension: usize,
+        /// The lower bound given.
+        lower: f64,
+        /// The upper bound given.
+        upper: f64,
     },
-    /// `lower > upper` in dimension `dimension`.
+    /// `lower > upper` in dimension `dimension`. Valid: `lower ≤ upper`.
     InvertedDomain {
         /// The offending dimension (0 for an interval).
         dimension: usize,
+        /// The lower bound given.
+        lower: f64,
+        /// The upper bound given.
+        upper: f64,
+    },
+    /// A box's volume Π (upperᵢ − lowerᵢ) overflows f64. Valid: a finite volume.
+    VolumeOverflow {
+        /// The volume as computed (+∞).
+        volume: f64,
     },
     /// An estimate of zero samples, strata, replicates or batch size was asked for.
     ZeroCount {
         /// What was zero.
         what: &'static str,
     },
-    /// Stratified variance needs at least two samples per stratum.
-    TooFewSamplesPerStratum,
-    /// A confidence level outside (0, 1), or NaN.
-    InvalidConfidenceLevel,
-    /// A tolerance that is negative or NaN, or both tolerances zero.
-    InvalidTolerance,
-    /// A control variate's known mean is not finite.
-    NonFiniteControlMean,
-    /// A sphere light's direction or size is invalid: the direction not unit length, or
-    /// `sin_squared_angular_radius` (sin² of the angular radius) outside (0, 1], or NaN.
-    InvalidLight,
+    /// Stratified variance needs at least two samples per stratum. Valid: ≥ 2.
+    TooFewSamplesPerStratum {
+        /// The samples per stratum given.
+        samples_per_stratum: u64,
+    },
+    /// A confidence level outside (0, 1), or NaN. Valid: 0 < level < 1.
+    InvalidConfidenceLevel {
+        /// The level given.
+        level: f64,
+    },
+    /// A tolerance that is negative or NaN, or both tolerances zero. Valid: both ≥ 0, not both 0.
+    InvalidTolerance {
+        /// The absolute tolerance given.
+        absolute: f64,
+        /// The relative tolerance given.
+        relative: f64,
+    },
+    /// A control variate's known mean is not finite. Valid: finite.
+    NonFiniteControlMean {
+        /// The mean given.
+        mean: f64,
+    },
     /// A light's radiance is negative, NaN or infinite. Valid: finite and ≥ 0.
     InvalidRadiance {
         /// The value given (for an environment map, the first offending pixel's).
         radiance: f64,
     },
-    /// A light's scalar parameter is out of range: `name` says which, `value` what was given.
-    /// Valid: a disk radius finite and > 0 with a finite area density 1/(πr²); a centre, normal
-    /// or direction finite, and a normal nonzero.
+    /// A light's parameter is out of range: `name` says which, `value` what was given and
+    /// `requirement` what a valid value is.
     InvalidLightParameter {
-        /// Which parameter ("radius", "centre", "normal").
+        /// Which parameter ("radius", "centre", "normal", "direction",
+        /// "sin_squared_angular_radius", "area").
         name: &'static str,
-        /// The value given (a vector's first non-finite coordinate, or its length).
+        /// The value given (for a vector, its first non-finite coordinate or its length).
         value: f64,
+        /// What a valid value is, e.g. "finite and > 0".
+        requirement: &'static str,
     },
     /// A light's geometry was refused by its mc-hemisphere warp (degenerate triangle,
     /// non-orthogonal rectangle edges, shading point on the light's plane, …); the warp's error
@@ -98,41 +125,52 @@ pub enum EstimateError {
 impl fmt::Display for EstimateError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::NonFiniteDomain { dimension } => {
-                write!(
-                    f,
-                    "domain bound in dimension {dimension} is NaN or infinite"
-                )
-            }
-            Self::InvertedDomain { dimension } => {
-                write!(
-                    f,
-                    "domain is inverted (lower > upper) in dimension {dimension}"
-                )
+            Self::NonFiniteDomain {
+                dimension,
+                lower,
+                upper,
+            } => write!(
+                f,
+                "domain [{lower}, {upper}] in dimension {dimension}: both bounds and their difference must be finite"
+            ),
+            Self::InvertedDomain {
+                dimension,
+                lower,
+                upper,
+            } => write!(
+                f,
+                "domain [{lower}, {upper}] in dimension {dimension} is inverted: lower must be <= upper"
+            ),
+            Self::VolumeOverflow { volume } => {
+                write!(f, "the box's volume is {volume}: it must be finite")
             }
             Self::ZeroCount { what } => write!(f, "the number of {what} must be at least 1"),
-            Self::TooFewSamplesPerStratum => {
-                write!(
-                    f,
-                    "stratified error estimates need at least 2 samples per stratum"
-                )
+            Self::TooFewSamplesPerStratum {
+                samples_per_stratum,
+            } => write!(
+                f,
+                "`samples_per_stratum` = {samples_per_stratum}: stratified error estimates need at least 2"
+            ),
+            Self::InvalidConfidenceLevel { level } => {
+                write!(f, "confidence level {level}: must lie in (0, 1)")
             }
-            Self::InvalidConfidenceLevel => write!(f, "confidence level must lie in (0, 1)"),
-            Self::InvalidTolerance => write!(
+            Self::InvalidTolerance { absolute, relative } => write!(
                 f,
-                "tolerances must be non-negative and not both zero (and not NaN)"
+                "tolerances absolute = {absolute}, relative = {relative}: both must be >= 0 (not NaN) and not both 0"
             ),
-            Self::NonFiniteControlMean => write!(f, "the control variate's mean must be finite"),
-            Self::InvalidLight => write!(
-                f,
-                "a sphere light's direction must be unit length (to 1e-3) and `sin_squared_angular_radius` in (0, 1] (sin² of an angular radius in (0°, 90°])"
-            ),
+            Self::NonFiniteControlMean { mean } => {
+                write!(f, "the control variate's mean {mean}: must be finite")
+            }
             Self::InvalidRadiance { radiance } => {
                 write!(f, "radiance {radiance} must be finite and >= 0")
             }
-            Self::InvalidLightParameter { name, value } => write!(
+            Self::InvalidLightParameter {
+                name,
+                value,
+                requirement,
+            } => write!(
                 f,
-                "light parameter {name} = {value} is out of range (finite; a radius > 0, a nonzero normal)"
+                "light parameter `{name}` = {value}: must be {requirement}"
             ),
             Self::LightGeometry { error } => write!(f, "invalid light geometry: {error}"),
             Self::PointOnLightPlane { distance } => write!(

@@ -153,7 +153,7 @@ impl Estimate {
     /// [`Estimate::degrees_of_freedom`] for up to 10⁴ degrees of freedom, the normal beyond.
     pub fn critical_value(&self, level: f64) -> Result<f64, EstimateError> {
         if !(level > 0.0 && level < 1.0) {
-            return Err(EstimateError::InvalidConfidenceLevel);
+            return Err(EstimateError::InvalidConfidenceLevel { level });
         }
         let p = 0.5 + 0.5 * level;
         Ok(match self.degrees_of_freedom {

@@ -45,10 +45,18 @@ pub(crate) fn check_bounds<F: Float>(
     upper: F,
 ) -> Result<(), EstimateError> {
     if !(lower.is_finite() && upper.is_finite() && (upper - lower).is_finite()) {
-        return Err(EstimateError::NonFiniteDomain { dimension });
+        return Err(EstimateError::NonFiniteDomain {
+            dimension,
+            lower: lower.into_f64(),
+            upper: upper.into_f64(),
+        });
     }
     if lower > upper {
-        return Err(EstimateError::InvertedDomain { dimension });
+        return Err(EstimateError::InvertedDomain {
+            dimension,
+            lower: lower.into_f64(),
+            upper: upper.into_f64(),
+        });
     }
     Ok(())
 }
@@ -68,7 +76,7 @@ pub(crate) fn box_volume<F: Float, const D: usize>(
         volume *= (upper[dimension] - lower[dimension]).into_f64();
     }
     if !volume.is_finite() {
-        return Err(EstimateError::NonFiniteDomain { dimension: 0 });
+        return Err(EstimateError::VolumeOverflow { volume });
     }
     Ok(volume)
 }

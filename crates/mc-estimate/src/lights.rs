@@ -102,6 +102,7 @@ fn check_finite<F: Float>(name: &'static str, v: F::Vec3) -> Result<(), Estimate
         Some(c) => Err(EstimateError::InvalidLightParameter {
             name,
             value: c.into_f64(),
+            requirement: "finite in every coordinate",
         }),
     }
 }
@@ -173,18 +174,28 @@ impl<F: Float> SphereLight<F> {
     /// The light of radiance 1 in the unit `direction` with sin²α = `sin_squared_angular_radius`.
     ///
     /// # Errors
-    /// [`EstimateError::InvalidLight`] unless `direction` is unit length (to 10⁻³) and
-    /// 0 < sin² α ≤ 1.
+    /// [`EstimateError::InvalidLightParameter`] unless `direction` is unit length (to 10⁻³)
+    /// and 0 < sin² α ≤ 1 (`sin_squared_angular_radius`, sin² of an angular radius in (0°, 90°]),
+    /// or if that cone is empty in `F`.
     pub fn new(direction: F::Vec3, sin_squared_angular_radius: F) -> Result<Self, EstimateError> {
         let length = direction.length();
-        let unit = (length - F::ONE).abs() <= F::from_f64(1e-3);
-        let radius_valid =
-            sin_squared_angular_radius > F::ZERO && sin_squared_angular_radius <= F::ONE;
-        if !(unit && radius_valid) {
-            return Err(EstimateError::InvalidLight);
+        if !((length - F::ONE).abs() <= F::from_f64(1e-3)) {
+            return Err(EstimateError::InvalidLightParameter {
+                name: "direction",
+                value: length.into_f64(),
+                requirement: "of unit length (to 1e-3); the value is its length",
+            });
+        }
+        let sin_squared = EstimateError::InvalidLightParameter {
+            name: "sin_squared_angular_radius",
+            value: sin_squared_angular_radius.into_f64(),
+            requirement: "in (0, 1] (sin² of an angular radius in (0°, 90°]) and give a cone that is not empty in this precision",
+        };
+        if !(sin_squared_angular_radius > F::ZERO && sin_squared_angular_radius <= F::ONE) {
+            return Err(sin_squared);
         }
         let cone = UniformCone::from_sin_squared_theta_max(sin_squared_angular_radius)
-            .map_err(|_| EstimateError::InvalidLight)?;
+            .map_err(|_| sin_squared)?;
         Ok(Self {
             frame: Frame::from_normal(direction),
             cone,
@@ -198,14 +209,16 @@ impl<F: Float> SphereLight<F> {
     /// # Errors
     /// [`EstimateError::InvalidLightParameter`] for a non-finite centre or a radius that is
     /// not finite and > 0; [`EstimateError::InsideSphereLight`] unless d > r;
-    /// [`EstimateError::InvalidRadiance`]; [`EstimateError::InvalidLight`] if the cone is empty
-    /// in `F` (r/d so small that 1 − cos α rounds to 0).
+    /// [`EstimateError::InvalidRadiance`]; [`EstimateError::InvalidLightParameter`]
+    /// (`"sin_squared_angular_radius"`, the value (r/d)²) if the cone is empty in `F` (r/d so
+    /// small that 1 − cos α rounds to 0).
     pub fn from_sphere(centre: F::Vec3, radius: F, radiance: F) -> Result<Self, EstimateError> {
         check_finite::<F>("centre", centre)?;
         if !(radius > F::ZERO && radius.is_finite()) {
             return Err(EstimateError::InvalidLightParameter {
                 name: "radius",
                 value: radius.into_f64(),
+                requirement: "finite and > 0",
             });
         }
         let distance = centre.length();
@@ -327,6 +340,7 @@ impl<F: Float> DiskLight<F> {
             return Err(EstimateError::InvalidLightParameter {
                 name: "normal",
                 value: length.into_f64(),
+                requirement: "nonzero with a finite length; the value is its length",
             });
         }
         let area_density = F::ONE / (F::PI * radius * radius);
@@ -334,6 +348,7 @@ impl<F: Float> DiskLight<F> {
             return Err(EstimateError::InvalidLightParameter {
                 name: "radius",
                 value: radius.into_f64(),
+                requirement: "> 0 with a finite area density 1/(πr²)",
             });
         }
         let unit_normal = normal * (F::ONE / length);
@@ -494,6 +509,7 @@ impl<F: Float> RectangleLight<F> {
             return Err(EstimateError::InvalidLightParameter {
                 name: "area",
                 value: area.into_f64(),
+                requirement: "> 0 with a finite density 1/A, and the shading point in front of the rectangle",
             });
         }
         Ok(Self {

@@ -47,7 +47,9 @@ impl<F: Float, I: FnMut(F) -> F> StratifiedInterval<F, I> {
             return Err(EstimateError::ZeroCount { what: "strata" });
         }
         if samples_per_stratum < 2 {
-            return Err(EstimateError::TooFewSamplesPerStratum);
+            return Err(EstimateError::TooFewSamplesPerStratum {
+                samples_per_stratum,
+            });
         }
         Ok(Self {
             lower: a,
@@ -180,7 +182,9 @@ impl<F: Float, I: FnMut(F) -> F, C: FnMut(F) -> F> ControlVariate<F, I, C> {
     ) -> Result<Self, EstimateError> {
         check_bounds(0, a, b)?;
         if !control_integral.is_finite() {
-            return Err(EstimateError::NonFiniteControlMean);
+            return Err(EstimateError::NonFiniteControlMean {
+                mean: control_integral,
+            });
         }
         Ok(Self {
             lower: a,

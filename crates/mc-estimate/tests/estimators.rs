@@ -64,49 +64,129 @@ fn bad_domains_are_typed_errors() {
     let f = |x: f64| x;
     assert_eq!(
         UniformInterval::new(1.0, 0.0, f).err(),
-        Some(EstimateError::InvertedDomain { dimension: 0 })
+        Some(EstimateError::InvertedDomain {
+            dimension: 0,
+            lower: 1.0,
+            upper: 0.0
+        })
     );
-    assert_eq!(
+    assert!(matches!(
         UniformInterval::new(f64::NAN, 0.0, f).err(),
-        Some(EstimateError::NonFiniteDomain { dimension: 0 })
-    );
+        Some(EstimateError::NonFiniteDomain { dimension: 0, lower, upper: 0.0 }) if lower.is_nan()
+    ));
     assert_eq!(
         UniformInterval::new(-f64::MAX, f64::MAX, f).err(),
-        Some(EstimateError::NonFiniteDomain { dimension: 0 })
+        Some(EstimateError::NonFiniteDomain {
+            dimension: 0,
+            lower: -f64::MAX,
+            upper: f64::MAX
+        })
     );
     assert_eq!(
         UniformBox::new([0.0, 0.0], [1.0, -1.0], |_: &[f64; 2]| 1.0).err(),
-        Some(EstimateError::InvertedDomain { dimension: 1 })
+        Some(EstimateError::InvertedDomain {
+            dimension: 1,
+            lower: 0.0,
+            upper: -1.0
+        })
+    );
+    assert_eq!(
+        UniformBox::new([0.0, 0.0], [1e200, 1e200], |_: &[f64; 2]| 1.0).err(),
+        Some(EstimateError::VolumeOverflow {
+            volume: f64::INFINITY
+        })
     );
     assert_eq!(
         UniformBox::new([0.0f32; 0], [], |_: &[f32; 0]| 1.0).err(),
         Some(EstimateError::ZeroCount { what: "dimensions" })
     );
-    assert!(StratifiedInterval::new(0.0, 1.0, 4, 1, f).is_err());
+    assert_eq!(
+        StratifiedInterval::new(0.0, 1.0, 4, 1, f).err(),
+        Some(EstimateError::TooFewSamplesPerStratum {
+            samples_per_stratum: 1
+        })
+    );
     assert!(StratifiedInterval::new(0.0, 1.0, 0, 2, f).is_err());
-    assert!(ControlVariate::new(0.0, 1.0, f, f, f64::INFINITY).is_err());
-    assert!(StoppingRule::new(0.0, 0.0).is_err());
-    assert!(StoppingRule::new(f64::NAN, 0.1).is_err());
+    assert!(matches!(
+        ControlVariate::new(0.0, 1.0, f, f, f64::INFINITY).err(),
+        Some(EstimateError::NonFiniteControlMean { mean }) if mean == f64::INFINITY
+    ));
+    assert_eq!(
+        StoppingRule::new(0.0, 0.0).err(),
+        Some(EstimateError::InvalidTolerance {
+            absolute: 0.0,
+            relative: 0.0
+        })
+    );
+    assert!(matches!(
+        StoppingRule::new(f64::NAN, 0.1).err(),
+        Some(EstimateError::InvalidTolerance { absolute, relative: 0.1 }) if absolute.is_nan()
+    ));
     assert!(StoppingRule::new(-1.0, 0.1).is_err());
-    assert!(SphereLight::new(glam::DVec3::new(0.0, 0.0, 2.0), 0.25).is_err());
-    assert!(SphereLight::new(glam::DVec3::Z, 0.0).is_err());
-    assert!(SphereLight::new(glam::DVec3::Z, f64::NAN).is_err());
+    assert!(matches!(
+        SphereLight::new(glam::DVec3::new(0.0, 0.0, 2.0), 0.25).err(),
+        Some(EstimateError::InvalidLightParameter {
+            name: "direction",
+            value: 2.0,
+            ..
+        })
+    ));
+    assert!(matches!(
+        SphereLight::new(glam::DVec3::Z, 0.0).err(),
+        Some(EstimateError::InvalidLightParameter {
+            name: "sin_squared_angular_radius",
+            value: 0.0,
+            ..
+        })
+    ));
+    assert!(matches!(
+        SphereLight::new(glam::DVec3::Z, f64::NAN).err(),
+        Some(EstimateError::InvalidLightParameter { name: "sin_squared_angular_radius", value, .. }) if value.is_nan()
+    ));
     let estimate = Accumulator::new().estimate();
     assert_eq!(
         estimate.confidence_interval(1.0).err(),
-        Some(EstimateError::InvalidConfidenceLevel)
+        Some(EstimateError::InvalidConfidenceLevel { level: 1.0 })
     );
-    assert_eq!(
+    assert!(matches!(
         estimate.confidence_interval(f64::NAN).err(),
-        Some(EstimateError::InvalidConfidenceLevel)
-    );
-    for error in [
-        EstimateError::InvalidLight,
-        EstimateError::TooFewSamplesPerStratum,
-        EstimateError::InvalidTolerance,
-        EstimateError::ZeroCount { what: "strata" },
-    ] {
-        assert!(!format!("{error}").is_empty());
+        Some(EstimateError::InvalidConfidenceLevel { level }) if level.is_nan()
+    ));
+}
+
+/// Every message names the offending value and the valid range.
+#[test]
+fn error_messages_carry_the_value_and_the_valid_range() {
+    let cases = [
+        (
+            StratifiedInterval::new(0.0, 1.0, 4, 1, |x: f64| x)
+                .err()
+                .unwrap(),
+            "`samples_per_stratum` = 1: stratified error estimates need at least 2",
+        ),
+        (
+            StoppingRule::new(-1.0, 0.1).err().unwrap(),
+            "tolerances absolute = -1, relative = 0.1: both must be >= 0 (not NaN) and not both 0",
+        ),
+        (
+            Accumulator::new()
+                .estimate()
+                .confidence_interval(1.5)
+                .err()
+                .unwrap(),
+            "confidence level 1.5: must lie in (0, 1)",
+        ),
+        (
+            UniformInterval::new(2.0, 1.0, |x: f64| x).err().unwrap(),
+            "domain [2, 1] in dimension 0 is inverted: lower must be <= upper",
+        ),
+        (
+            SphereLight::new(glam::DVec3::Z, 1.5).err().unwrap(),
+            "light parameter `sin_squared_angular_radius` = 1.5: must be in (0, 1] (sin² of an angular radius in (0°, 90°]) and give a cone that is not empty in this precision",
+        ),
+    ];
+    for (error, message) in cases {
+        assert_eq!(error.to_string(), message);
     }
 }
 
