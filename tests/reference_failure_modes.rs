@@ -571,7 +571,7 @@ fn f32_samples_accumulate_without_drift() {
     }
     assert_eq!(constant.mean(), f64::from(0.1f32));
     assert_eq!(constant.sample_variance(), 0.0);
-    assert_eq!(constant.estimate().standard_error(), 0.0);
+    assert_eq!(constant.to_estimate().standard_error(), 0.0);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -648,7 +648,7 @@ fn non_finite_samples_are_counted_and_reported() {
         (3, 2, 2)
     );
     assert_eq!(acc.mean(), 2.0);
-    assert_eq!(acc.estimate().non_finite, 4);
+    assert_eq!(acc.to_estimate().non_finite, 4);
     let mut other = Accumulator::new();
     other.push(f64::NAN);
     acc.merge(&other);

@@ -205,7 +205,7 @@ pub fn run_case<C: Communicator>(
     let ranks = comm.size() as u64;
     let distributed = match case.kind {
         Kind::Mc(problem) => crate::distributed_mc(comm, &problem)?
-            .map(|total| Fingerprint::new(&total.estimate(), None)),
+            .map(|total| Fingerprint::new(&total.to_estimate(), None)),
         Kind::Rqmc(problem) => crate::distributed_rqmc(comm, &problem)?
             .map(|report| Fingerprint::new(&report.estimate, Some(report.skewness))),
     };
@@ -218,7 +218,7 @@ pub fn run_case<C: Communicator>(
 pub fn simulate_case(case: &Case, ranks: u64) -> Result<Verdict, DistributedError> {
     let distributed = match case.kind {
         Kind::Mc(problem) => {
-            Fingerprint::new(&crate::simulate_mc(&problem, ranks)?.estimate(), None)
+            Fingerprint::new(&crate::simulate_mc(&problem, ranks)?.to_estimate(), None)
         }
         Kind::Rqmc(problem) => {
             let report = crate::simulate_rqmc(&problem, ranks)?;

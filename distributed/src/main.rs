@@ -59,7 +59,7 @@ fn run<C: Communicator>(world: &C) -> ExitCode {
                         ranks_text(world.size() as u64),
                         world.size()
                     );
-                    report(&total.estimate(), None, seconds);
+                    report(&total.to_estimate(), None, seconds);
                 }
                 true
             })

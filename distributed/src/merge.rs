@@ -6,7 +6,7 @@
 //! order, the fold the one-process functions do:
 //!
 //! - plain MC: `total.merge(chunk)` for chunk 0, 1, 2, … from an empty total, then
-//!   `total.estimate()`, which is `estimate_chunked`'s loop ([`crate::distributed_mc`]);
+//!   `total.to_estimate()`, which is `estimate_chunked`'s loop ([`crate::distributed_mc`]);
 //! - RQMC: the replicates' accumulators are replayed through `replicated_with_diagnostics`
 //!   itself ([`replay_replicates`]), so the replicate means, the t-interval and the skewness
 //!   come from the library's own code.

@@ -42,7 +42,7 @@ fn plain_mc_is_bit_identical_to_estimate_chunked_on_any_number_of_ranks() {
         );
         for ranks in 1..=5 {
             let distributed =
-                Fingerprint::new(&simulate_mc(&problem, ranks).unwrap().estimate(), None);
+                Fingerprint::new(&simulate_mc(&problem, ranks).unwrap().to_estimate(), None);
             assert_eq!(distributed, reference, "{problem:?} on {ranks} ranks");
         }
     }
@@ -102,7 +102,7 @@ fn a_per_rank_partial_merge_is_not_bit_identical_and_the_judge_says_so() {
         tree.merge(partial);
     }
     let reference = problem.reference().unwrap();
-    let tree_estimate = tree.estimate();
+    let tree_estimate = tree.to_estimate();
     assert!((tree_estimate.value - reference.value).abs() <= 1e-15);
     let shortcut = Fingerprint::new(&tree_estimate, None);
     let case = Case {

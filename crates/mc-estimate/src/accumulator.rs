@@ -320,15 +320,15 @@ impl Accumulator {
     /// The mean as an [`crate::Estimate`] with n − 1 degrees of freedom, under the default
     /// [`NonFinitePolicy::Reject`]: if any term was NaN or ±∞ the estimate is marked not
     /// trustworthy ([`crate::Estimate::is_trustworthy`]).
-    pub fn estimate(&self) -> crate::Estimate {
-        self.estimate_with(NonFinitePolicy::Reject)
+    pub fn to_estimate(&self) -> crate::Estimate {
+        self.to_estimate_with(NonFinitePolicy::Reject)
     }
 
     /// The mean as an [`crate::Estimate`] under a chosen [`NonFinitePolicy`]; the count of
     /// non-finite terms is reported whatever the policy. With [`NonFinitePolicy::CountAsZero`]
     /// the non-finite terms enter the mean and variance as zeros (Chan's formula with k zeros,
     /// computed on the fly: the accumulator itself is unchanged).
-    pub fn estimate_with(&self, policy: NonFinitePolicy) -> crate::Estimate {
+    pub fn to_estimate_with(&self, policy: NonFinitePolicy) -> crate::Estimate {
         let non_finite = self.non_finite_count();
         let moments = match policy {
             NonFinitePolicy::CountAsZero => self.moments().combine(Moments {

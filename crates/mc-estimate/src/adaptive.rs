@@ -109,7 +109,7 @@ impl StoppingRule {
             .max(self.relative_tolerance * mean.abs())
     }
 
-    /// The half-width (exactly [`Estimate::half_width`]) and whether it meets the target.
+    /// The half-width (exactly [`Estimate::half_width_at`]) and whether it meets the target.
     /// The critical value is taken from `critical` when it was computed for the same degrees
     /// of freedom (a replicated run keeps R − 1 throughout, and the t quantile costs far more
     /// than a batch of points); otherwise it is computed and kept there.
@@ -131,7 +131,7 @@ impl StoppingRule {
             }
         };
         let standard_error = estimate.standard_error();
-        // As in Estimate::half_width: a known-exact estimate has a zero-width interval.
+        // As in Estimate::half_width_at: a known-exact estimate has a zero-width interval.
         let half_width = if standard_error == 0.0 {
             0.0
         } else {
@@ -245,7 +245,7 @@ where
         estimator.accumulate(source, spent, batch, &mut pilot);
         spent += batch;
         rule.check_non_finite(pilot.non_finite_count(), spent)?;
-        let pilot_estimate = pilot.estimate_with(rule.non_finite);
+        let pilot_estimate = pilot.to_estimate_with(rule.non_finite);
         let pilot_terms = pilot.count() + pilot.non_finite_count();
         let remaining = rule.max_samples - spent;
         let final_terms = match predict_plain(rule, &pilot_estimate) {
@@ -286,7 +286,7 @@ where
             rule.check_non_finite(fresh.non_finite_count(), spent)?;
         }
         let estimate = if size > 0 {
-            fresh.estimate_with(rule.non_finite)
+            fresh.to_estimate_with(rule.non_finite)
         } else {
             pilot_estimate
         };
@@ -471,10 +471,10 @@ fn replicate_estimate_of<S>(runs: &[(S, Accumulator)], rule: &StoppingRule) -> E
     let mut means = Accumulator::new();
     let mut non_finite = 0;
     for (_, accumulator) in runs {
-        means.push(accumulator.estimate_with(rule.non_finite).value);
+        means.push(accumulator.to_estimate_with(rule.non_finite).value);
         non_finite += accumulator.non_finite_count();
     }
-    let mut estimate = means.estimate_with(rule.non_finite);
+    let mut estimate = means.to_estimate_with(rule.non_finite);
     estimate.non_finite = non_finite;
     estimate
 }

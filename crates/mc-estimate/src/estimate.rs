@@ -74,7 +74,7 @@ impl ConfidenceInterval {
 /// ```
 impl core::fmt::Display for Estimate {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        let half_width = self.half_width(0.95).unwrap_or(f64::NAN);
+        let half_width = self.half_width_at(0.95).unwrap_or(f64::NAN);
         let digits = f.precision().unwrap_or_else(|| {
             if half_width.is_finite() && half_width > 0.0 {
                 // Two significant digits of the half-width.
@@ -120,8 +120,8 @@ impl Estimate {
     /// for x in [1.0, 2.0, f64::NAN, 3.0] {
     ///     terms.push(x);
     /// }
-    /// assert!(!terms.estimate().is_trustworthy());
-    /// let as_zero = terms.estimate_with(NonFinitePolicy::CountAsZero);
+    /// assert!(!terms.to_estimate().is_trustworthy());
+    /// let as_zero = terms.to_estimate_with(NonFinitePolicy::CountAsZero);
     /// assert!(as_zero.is_trustworthy());
     /// assert_eq!((as_zero.value, as_zero.samples, as_zero.non_finite), (1.5, 4, 1));
     /// ```
@@ -164,7 +164,7 @@ impl Estimate {
     }
 
     /// The half-width of the confidence interval at `level`.
-    pub fn half_width(&self, level: f64) -> Result<f64, EstimateError> {
+    pub fn half_width_at(&self, level: f64) -> Result<f64, EstimateError> {
         let critical = self.critical_value(level)?;
         let standard_error = self.standard_error();
         // 0·∞ would be NaN: a known-exact estimate has a zero-width interval.
@@ -177,7 +177,7 @@ impl Estimate {
 
     /// value ± t·σ̂/√n at confidence `level` (for example 0.95).
     pub fn confidence_interval(&self, level: f64) -> Result<ConfidenceInterval, EstimateError> {
-        let half_width = self.half_width(level)?;
+        let half_width = self.half_width_at(level)?;
         Ok(ConfidenceInterval {
             lower: self.value - half_width,
             upper: self.value + half_width,

@@ -34,7 +34,7 @@ pub trait Estimator<F: Float> {
     ) -> Estimate {
         let mut accumulator = Accumulator::new();
         self.accumulate(source, 0, samples, &mut accumulator);
-        accumulator.estimate_with(policy)
+        accumulator.to_estimate_with(policy)
     }
 }
 

@@ -69,7 +69,7 @@ where
             chunk,
         ));
     }
-    Ok(total.estimate())
+    Ok(total.to_estimate())
 }
 
 /// The same estimate as [`estimate_chunked`], bit for bit, with chunks spread over rayon's
@@ -126,5 +126,5 @@ where
         }
         first_chunk += wave;
     }
-    Ok(total.estimate())
+    Ok(total.to_estimate())
 }

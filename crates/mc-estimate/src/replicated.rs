@@ -178,7 +178,7 @@ where
         // No terms: the estimate of 0 samples, as from every estimator (value 0, variance +∞,
         // not trustworthy), rather than R replicate means of nothing with a zero variance.
         return Ok(ReplicatedEstimate {
-            estimate: Accumulator::new().estimate_with(policy),
+            estimate: Accumulator::new().to_estimate_with(policy),
             skewness: f64::NAN,
             variance_spread: f64::NAN,
         });
@@ -201,7 +201,7 @@ where
         } else {
             variance_max
         };
-        let value = inside.estimate_with(policy).value;
+        let value = inside.to_estimate_with(policy).value;
         replicate_means.push(value);
         if value.is_finite() {
             let previous = count;
@@ -214,7 +214,7 @@ where
             m2 += term;
         }
     }
-    let mut estimate = replicate_means.estimate_with(policy);
+    let mut estimate = replicate_means.to_estimate_with(policy);
     estimate.non_finite += non_finite;
     let skewness = if count >= 3.0 && m2 > 0.0 {
         let g1 = libm::sqrt(count) * m3 / (m2 * libm::sqrt(m2));

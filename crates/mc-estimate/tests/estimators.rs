@@ -143,7 +143,7 @@ fn bad_domains_are_typed_errors() {
         SphereLight::new(glam::DVec3::Z, f64::NAN).err(),
         Some(EstimateError::InvalidLightParameter { name: "sin_squared_angular_radius", value, .. }) if value.is_nan()
     ));
-    let estimate = Accumulator::new().estimate();
+    let estimate = Accumulator::new().to_estimate();
     assert_eq!(
         estimate.confidence_interval(1.0).err(),
         Some(EstimateError::InvalidConfidenceLevel { level: 1.0 })
@@ -170,7 +170,7 @@ fn error_messages_carry_the_value_and_the_valid_range() {
         ),
         (
             Accumulator::new()
-                .estimate()
+                .to_estimate()
                 .confidence_interval(1.5)
                 .err()
                 .unwrap(),
@@ -207,7 +207,7 @@ fn uniform_environment<F: Float>() {
     });
     let mut accumulator = Accumulator::new();
     uniform.accumulate(&mut rng, 0, 400_000, &mut accumulator);
-    let estimate = accumulator.estimate();
+    let estimate = accumulator.to_estimate();
     assert!(within_5_sigma(&estimate, PI * radiance), "{estimate:?}");
     let expected_variance = PI * PI * radiance * radiance / 3.0;
     // The sample variance of 4·10⁵ terms of a bounded variable: relative σ ≈ √(κ−1)/√n ≈ 0.0014.
@@ -258,7 +258,7 @@ fn sphere_light<F: Float>() {
         let mut accumulator = Accumulator::new();
         let mut rng = Pcg32::new(77, 1);
         DirectLighting::new(strategy, radiance).accumulate(&mut rng, 0, n, &mut accumulator);
-        let estimate = accumulator.estimate();
+        let estimate = accumulator.to_estimate();
         assert!(
             within_5_sigma(&estimate, truth),
             "{} {strategy:?}: {estimate:?}",
@@ -356,7 +356,7 @@ fn accumulator_is_exact_on_constants_and_keeps_variance_at_large_offsets() {
     }
     assert_eq!(constant.mean(), 0.1);
     assert_eq!(constant.sample_variance(), 0.0);
-    assert_eq!(constant.estimate().standard_error(), 0.0);
+    assert_eq!(constant.to_estimate().standard_error(), 0.0);
 
     // Data offset by 1e12: the variance of {0, 1} repeated is 0.25·n/(n−1).
     let mut offset = Accumulator::new();
@@ -383,7 +383,7 @@ fn non_finite_samples_are_counted_not_mixed_in() {
     assert_eq!(accumulator.mean(), 2.0);
     assert_eq!(accumulator.nan_count(), 1);
     assert_eq!(accumulator.infinite_count(), 2);
-    assert_eq!(accumulator.estimate().non_finite, 3);
+    assert_eq!(accumulator.to_estimate().non_finite, 3);
 }
 
 #[test]
@@ -587,13 +587,16 @@ fn adaptive_replicated_doubles_and_converges() {
     // the estimate's own.
     assert_eq!(
         result.half_width,
-        result.estimate.half_width(rule.confidence_level).unwrap()
+        result
+            .estimate
+            .half_width_at(rule.confidence_level)
+            .unwrap()
     );
     let plain = run_until(&mut estimator, &mut Pcg32::new(2, 2), &rule).unwrap();
     assert!(plain.converged);
     assert_eq!(
         plain.half_width,
-        plain.estimate.half_width(rule.confidence_level).unwrap()
+        plain.estimate.half_width_at(rule.confidence_level).unwrap()
     );
 }
 

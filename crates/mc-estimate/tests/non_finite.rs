@@ -103,8 +103,8 @@ fn count_as_zero_matches_pushing_zeros() {
             with_zeros.push(x);
         }
     }
-    let as_zero = with_nan.estimate_with(NonFinitePolicy::CountAsZero);
-    let reference = with_zeros.estimate();
+    let as_zero = with_nan.to_estimate_with(NonFinitePolicy::CountAsZero);
+    let reference = with_zeros.to_estimate();
     assert_eq!(as_zero.samples, reference.samples);
     assert!((as_zero.value - reference.value).abs() <= 1e-14);
     assert!(
@@ -115,7 +115,7 @@ fn count_as_zero_matches_pushing_zeros() {
     // The accumulator itself is unchanged by the policy: merges stay exact.
     let mut merged = Accumulator::new();
     merged.merge(&with_nan);
-    assert_eq!(merged.estimate(), with_nan.estimate());
+    assert_eq!(merged.to_estimate(), with_nan.to_estimate());
 }
 
 #[test]

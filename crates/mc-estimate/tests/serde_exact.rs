@@ -46,7 +46,7 @@ fn random_accumulators_round_trip_exactly() {
         for back in [json(&accumulator), cbor(&accumulator)] {
             // Debug shows every field in shortest round-trip form: equal text, equal bits.
             assert_eq!(format!("{back:?}"), format!("{accumulator:?}"));
-            assert_eq!(bits(&back.estimate()), bits(&accumulator.estimate()));
+            assert_eq!(bits(&back.to_estimate()), bits(&accumulator.to_estimate()));
         }
     }
 }
@@ -63,7 +63,7 @@ fn empty_and_single_sample_states_round_trip() {
         for back in [json(&accumulator), cbor(&accumulator)] {
             assert_eq!(format!("{back:?}"), format!("{accumulator:?}"));
         }
-        let estimate = accumulator.estimate();
+        let estimate = accumulator.to_estimate();
         // n < 2: the variance is +∞, which JSON numbers cannot carry.
         assert!(estimate.variance_of_mean.is_infinite() || estimate.samples >= 2);
         for back in [json(&estimate), cbor(&estimate)] {

@@ -96,7 +96,7 @@ fn importance_sampling_turns_a_nan_uniform_into_a_non_finite_term() {
 
 #[test]
 fn zero_samples_give_the_same_estimate_everywhere() {
-    let empty = Accumulator::new().estimate();
+    let empty = Accumulator::new().to_estimate();
     assert_eq!(
         (
             empty.value,

@@ -170,7 +170,7 @@ fn non_finite(report: &mut Report) {
         };
         acc.push(x);
     }
-    let estimate = acc.estimate();
+    let estimate = acc.to_estimate();
     let ok = acc.nan_count() == nans
         && acc.infinite_count() == infinities
         && estimate.non_finite == nans + infinities
