@@ -10,6 +10,9 @@
 //!   H₀: ratio in [0.8, 1.25]; the spread's own sampling error, sd(log ratio) ≈ 1/√(2(S−1)),
 //!   gives the p-value outside the band.
 //! - **z-score**: (mean of the S estimates − truth)/(spread/√S). H₀: unbiased; two-sided normal.
+//!
+//! (Over 600 lines: the estimator rows of `validate`, each a short call of the shared calibration
+//! loop.)
 
 use mc_core::{Float, Vector3};
 use mc_estimate::{

@@ -1,5 +1,8 @@
 //! Direct lighting at a surface point: E(p) = ∫_H L(p, ω) cos θ dω, in the shading frame
 //! (normal = +z).
+//!
+//! (Over 600 lines: direct lighting and the MIS weights only it uses, each strategy's sample and
+//! density side by side.)
 
 use core::marker::PhantomData;
 

@@ -3,6 +3,9 @@
 //! direction, and the inverse of the sampling.
 //!
 //! See [`Light`] for the frame every light is built in.
+//!
+//! (Over 600 lines: five lights behind one trait, sharing its validation and acceptance helpers;
+//! each light's sample, density and inverse stay adjacent.)
 
 use mc_core::{Float, Vector2, Vector3};
 use mc_hemisphere::{

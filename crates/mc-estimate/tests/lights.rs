@@ -7,6 +7,9 @@
 //! False alarms: each 5σ̂ check fails by chance with probability ≈ 6·10⁻⁷ (normal tails; the
 //! terms are bounded or light-tailed here); about 300 such checks run, so ≈ 2·10⁻⁴ in all, and
 //! the seeds are fixed, so a pass is reproducible.
+//!
+//! (Over 600 lines: one exact-irradiance fixture shared by every light and MIS combination, each
+//! test short.)
 
 // The reference values are quoted to 17 digits, as REFERENCE.md gives them.
 #![allow(clippy::excessive_precision)]

@@ -1,5 +1,8 @@
 //! Samplers with closed-form inverse CDFs: [`Exponential`], [`TruncatedExponential`],
 //! [`Linear`] and [`Tent`]. None allocates.
+//!
+//! (Over 600 lines: four closed-form samplers in one layout, sharing the math helpers; about 150
+//! lines each with their docs.)
 
 use mc_core::{Float, Sampler, kernels};
 

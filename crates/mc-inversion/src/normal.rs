@@ -13,6 +13,9 @@
 //!   here the only Gaussian factor, `e^(−x²/2)`, is formed from the exact square of `x` (split
 //!   in two halves, Dekker), so Φ keeps its relative accuracy down to `x ≈ −38.4`, where it
 //!   reaches the smallest subnormal f64.
+//!
+//! (Over 600 lines: one reference implementation, the AS 241 quantile and the Φ kernel with their
+//! coefficient tables, shared by the three samplers.)
 
 // The coefficients are written with the digits the papers publish (about 20), which f64
 // rounds; keeping them as published makes them checkable against the source.

@@ -18,6 +18,8 @@
 //! `cargo xtask bench --peers [--quick] [--only BENCH,...]` is a different task: it runs the
 //! criterion benches side by side with the ecosystem peers and writes the ratio table
 //! `target/bench/ratios.md` (see [`peers`]).
+//!
+//! (Over 600 lines: the bench study's configurations, oracle and report share one run loop.)
 
 mod peers;
 mod plots;
