@@ -46,8 +46,9 @@ pub use mc_estimate as estimate;
 pub use mc_core::{Float, Sampler, UniformSource, glam};
 
 /// Everything a first program needs, in one import: `use montecarlo::prelude::*;` brings the
-/// traits (so that `sample`, `pdf`, `invert` and `next_2d` resolve), glam's vector types, the
-/// generator and the most used samplers and estimators of the enabled features.
+/// traits (`next_2d`, `estimate`, and the sampler traits for generic code; a sampler's own
+/// methods are inherent and need no import), glam's vector types, the generator and the most
+/// used samplers and estimators of the enabled features.
 ///
 /// ```
 /// use montecarlo::prelude::*;

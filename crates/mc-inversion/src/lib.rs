@@ -39,10 +39,10 @@
 //!
 //! # Measured accuracy
 //! Measured over `u ∈ {0, F::MIN_POSITIVE, 10⁻³⁰, 10⁻¹⁰, ε, 1/3, ½ ± ulp, F::ONE_MINUS_EPSILON, …} ∪ {k/2¹⁶}`
-//! for the cases of
-//! `tests/common/mod.rs` (ordinary to extreme parameters, tables with leading, interior and
-//! trailing zeros, domains away from 0), printed by
-//! `cargo test -p mc-inversion --release --test measure -- --ignored --nocapture`.
+//! for the `checked` parameter sets of the continuous 1D entries of the workspace's one sampler
+//! catalogue (`xtask/src/catalogue/`: ordinary to extreme parameters, tables with leading,
+//! interior and trailing zeros, domains away from 0), printed by
+//! `cargo test -p xtask --release -- --ignored --nocapture print_accuracy_table`.
 //!
 //! - **sample vs f64**: the largest distance in ulps of the f32 sample from the f64 sampler's
 //!   (same parameters), correctly rounded to f32. For the exponential the figure is over all
