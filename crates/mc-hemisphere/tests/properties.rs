@@ -1,4 +1,6 @@
-//! Property tests: random u, random cone apertures and lobe exponents, in f32 and f64.
+//! Property tests: random u, random cone apertures and lobe exponents, in f32 and f64. The same
+//! contract on every fixed warp of xtask's catalogue is `fixed_warps_keep_the_contract` in
+//! `xtask/src/catalogue/warp_checks.rs`.
 
 mod common;
 
@@ -13,7 +15,7 @@ fn unit<F: Float>(bits: u64) -> F {
     F::from_canonical_u64(bits)
 }
 
-/// The shared contract on one sample of a direction warp whose domain is given.
+/// [`common::contract`] as a property.
 fn contract<F: Float, S: Sampler<F, Uniform = [F; 2], Point = F::Vec3> + ?Sized>(
     warp: &S,
     domain: Domain,
@@ -21,34 +23,7 @@ fn contract<F: Float, S: Sampler<F, Uniform = [F; 2], Point = F::Vec3> + ?Sized>
     pdf_rel_tol: f64,
     polar: bool,
 ) -> Result<(), TestCaseError> {
-    let (w, p) = warp.sample_with_pdf(u);
-    let c = to_f64::<F>(w);
-    prop_assert!(c.iter().all(|v| v.is_finite()));
-    prop_assert!(
-        (norm(c) - 1.0).abs() <= 3.0 * eps::<F>(),
-        "|w| = {}",
-        norm(c)
-    );
-    prop_assert!(in_domain::<F>(domain, w));
-    let q = warp.pdf(w);
-    prop_assert!(p.is_finite() && p >= F::ZERO);
-    prop_assert!(
-        (q.into_f64() - p.into_f64()).abs() <= pdf_rel_tol * p.into_f64(),
-        "{q} vs {p}"
-    );
-    let (a, b) = (u[0].into_f64(), u[1].into_f64());
-    let seam = 1e-3;
-    let away = if polar {
-        a > seam && b > seam && b < 1.0 - seam
-    } else {
-        a > seam && b > seam && a < 1.0 - seam && b < 1.0 - seam
-    };
-    if away {
-        let v = warp.invert(w);
-        let e = (v[0].into_f64() - a).abs().max((v[1].into_f64() - b).abs());
-        prop_assert!(e <= 8.0 * eps::<F>(), "invert error {e:e}: {v:?} vs {u:?}");
-    }
-    Ok(())
+    common::contract(warp, domain, u, pdf_rel_tol, polar).map_err(TestCaseError::fail)
 }
 
 fn cone_case<F: Float>(cos_bits: u64, angle_bits: u64, u: [u64; 2]) -> Result<(), TestCaseError> {
@@ -131,16 +106,6 @@ fn frame_case<F: Float>(u: [u64; 2], v: [u64; 3]) -> Result<(), TestCaseError> {
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
-
-    #[test]
-    fn fixed_warps_keep_the_contract(u0 in any::<u64>(), u1 in any::<u64>()) {
-        for w in direction_warps::<f32>() {
-            contract(&*w.warp, w.domain, [unit(u0), unit(u1)], w.pdf_rel_tol, w.polar)?;
-        }
-        for w in direction_warps::<f64>() {
-            contract(&*w.warp, w.domain, [unit(u0), unit(u1)], w.pdf_rel_tol, w.polar)?;
-        }
-    }
 
     #[test]
     fn random_cones_keep_the_contract(c in any::<u64>(), t in any::<u64>(), u0 in any::<u64>(), u1 in any::<u64>()) {

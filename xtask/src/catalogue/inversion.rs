@@ -1,6 +1,10 @@
-//! mc-inversion's samplers: builders and validation cases.
+//! mc-inversion's samplers: builders and validation cases, the 1D samplers' [`Continuous1D`]
+//! hooks and the 2D table's [`Warp2D`].
 
 use super::references::{self, Continuous1D, Swept};
+#[cfg(test)]
+use super::warps::no_checked;
+use super::warps::{Stressed, Warp2D, everywhere, nowhere, planar, warp_2d};
 use crate::registry::{Built, CliFloat, Params, continuous, count, list, scalar, scalar_or};
 use crate::suite::{Sizes, case, own_cdf};
 use mc_inversion::{
@@ -464,3 +468,37 @@ pub const PIECEWISE_LINEAR_1D: Continuous1D = Continuous1D {
     },
     ulp_limit: 1,
 };
+
+/// The 2D table's [`Warp2D`]: a stress subject only (the generic checks are the direction and
+/// disk warps'; the table's own tests are mc-inversion's).
+pub const PIECEWISE_CONSTANT_2D_2D: Warp2D = warp_2d!(no_checked, piecewise_constant_2d_stressed);
+
+/// An 8 × 6 environment map with zero cells and rows over [0, 2] × [−1, 1], measured only.
+fn piecewise_constant_2d_stressed() -> Vec<Stressed> {
+    let (width, height) = (8usize, 6usize);
+    let values: Vec<f32> = (0..width * height)
+        .map(|k| {
+            if k % 7 == 3 || k / width == 2 {
+                0.0
+            } else {
+                1.0 + (k % 5) as f32
+            }
+        })
+        .collect();
+    let values64: Vec<f64> = values.iter().map(|&v| f64::from(v)).collect();
+    let map32 = PiecewiseConstant2D::<f32>::new(&values, width, height, [0.0, -1.0], [2.0, 1.0])
+        .expect("valid map");
+    let map64 = PiecewiseConstant2D::<f64>::new(&values64, width, height, [0.0, -1.0], [2.0, 1.0])
+        .expect("valid map");
+    vec![Stressed {
+        name: "PiecewiseConstant2D(8×6, zero cells and row, on [0,2]×[−1,1])".into(),
+        eval: planar(map32, map64, |p| {
+            (0.0..=2.0).contains(&p.x) && (-1.0..=1.0).contains(&p.y)
+        }),
+        zero_pdf_allowed: nowhere,
+        round_trip_region: everywhere,
+        round_trip_bound: f64::INFINITY,
+        consistency_limit: 0.0,
+        pole: false,
+    }]
+}

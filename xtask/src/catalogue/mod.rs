@@ -9,14 +9,18 @@ mod inversion;
 mod lobes;
 mod qmc;
 pub mod references;
+pub mod warps;
 
 #[cfg(test)]
 mod continuous_checks;
+#[cfg(test)]
+mod warp_checks;
 
 use crate::registry::{Built, CliFloat, Param, Params};
 use crate::suite::Sizes;
 use mc_validate::suite::Case;
 pub use references::{Continuous1D, Swept};
+pub use warps::Warp2D;
 
 /// Builds an entry's sampler in precision `F` from its parameters and a seed (the seed matters
 /// only to randomized point sets).
@@ -38,6 +42,9 @@ pub struct Entry {
     /// For a continuous 1D sampler: its stated bound and the parameter sets of the generic
     /// checks (`catalogue`'s tests) and of the exhaustive f32 sweep (`cargo xtask stress`).
     pub continuous: Option<Continuous1D>,
+    /// For a 2D warp: the instances of the generic checks (`catalogue`'s tests) and the
+    /// subjects of the stress suite's 2D part (`cargo xtask stress --only warps`).
+    pub warp: Option<Warp2D>,
 }
 
 /// A parameter that must be given.
@@ -60,15 +67,19 @@ const fn optional(name: &'static str, shape: &'static str) -> Param {
 
 /// `entry!(name, [params], module::builder, module::cases)`: both precisions of a generic
 /// builder and a generic case list; a continuous 1D sampler adds
-/// `, continuous: module::CONSTANT` (its [`Continuous1D`]).
+/// `, continuous: module::CONSTANT` (its [`Continuous1D`]), a 2D warp `, warp: module::CONSTANT`
+/// (its [`Warp2D`]).
 macro_rules! entry {
     ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident) => {
-        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None)
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None, None)
     };
     ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident, continuous: $hook_module:ident::$hook:ident) => {
-        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, Some($hook_module::$hook))
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, Some($hook_module::$hook), None)
     };
-    (@ $name:literal, [$($param:expr),*], $module:ident::$build:ident, $cases_module:ident::$cases:ident, $continuous:expr) => {
+    ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident, warp: $hook_module:ident::$hook:ident) => {
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None, Some($hook_module::$hook))
+    };
+    (@ $name:literal, [$($param:expr),*], $module:ident::$build:ident, $cases_module:ident::$cases:ident, $continuous:expr, $warp:expr) => {
         Entry {
             name: $name,
             params: &[$($param),*],
@@ -77,6 +88,7 @@ macro_rules! entry {
             cases_f32: $cases_module::$cases::<f32>,
             cases_f64: $cases_module::$cases::<f64>,
             continuous: $continuous,
+            warp: $warp,
         }
     };
 }
@@ -147,49 +159,57 @@ pub const ENTRIES: &[Entry] = &[
             required("height", " H")
         ],
         inversion::piecewise_constant_2d,
-        inversion::piecewise_constant_2d_cases
+        inversion::piecewise_constant_2d_cases,
+        warp: inversion::PIECEWISE_CONSTANT_2D_2D
     ),
     entry!(
         "uniform-hemisphere",
         [],
         hemisphere::uniform_hemisphere,
-        hemisphere::uniform_hemisphere_cases
+        hemisphere::uniform_hemisphere_cases,
+        warp: hemisphere::UNIFORM_HEMISPHERE_2D
     ),
     entry!(
         "cosine-hemisphere",
         [],
         hemisphere::cosine_hemisphere,
-        hemisphere::cosine_hemisphere_cases
+        hemisphere::cosine_hemisphere_cases,
+        warp: hemisphere::COSINE_HEMISPHERE_2D
     ),
     entry!(
         "uniform-sphere",
         [],
         hemisphere::uniform_sphere,
-        hemisphere::uniform_sphere_cases
+        hemisphere::uniform_sphere_cases,
+        warp: hemisphere::UNIFORM_SPHERE_2D
     ),
     entry!(
         "cone",
         [required("cos-max", " C")],
         hemisphere::cone,
-        hemisphere::cone_cases
+        hemisphere::cone_cases,
+        warp: hemisphere::CONE_2D
     ),
     entry!(
         "cosine-power",
         [required("exponent", " N")],
         hemisphere::cosine_power,
-        hemisphere::cosine_power_cases
+        hemisphere::cosine_power_cases,
+        warp: hemisphere::COSINE_POWER_2D
     ),
     entry!(
         "concentric-disk",
         [],
         hemisphere::concentric_disk,
-        hemisphere::concentric_disk_cases
+        hemisphere::concentric_disk_cases,
+        warp: hemisphere::CONCENTRIC_DISK_2D
     ),
     entry!(
         "polar-disk",
         [],
         hemisphere::polar_disk,
-        hemisphere::polar_disk_cases
+        hemisphere::polar_disk_cases,
+        warp: hemisphere::POLAR_DISK_2D
     ),
     entry!(
         "normal",
@@ -423,6 +443,13 @@ pub fn continuous_1d() -> impl Iterator<Item = (&'static Entry, &'static Continu
     ENTRIES
         .iter()
         .filter_map(|e| e.continuous.as_ref().map(|c| (e, c)))
+}
+
+/// The 2D warp entries with what they add, in catalogue order.
+pub fn warps_2d() -> impl Iterator<Item = (&'static Entry, &'static Warp2D)> {
+    ENTRIES
+        .iter()
+        .filter_map(|e| e.warp.as_ref().map(|w| (e, w)))
 }
 
 /// Every entry's validation cases in precision `F`, in catalogue order.

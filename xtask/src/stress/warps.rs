@@ -1,5 +1,6 @@
 //! The 2D warps of mc-hemisphere (and mc-inversion's 2D table) on a dense grid and on the
-//! square's boundary lines at full f32 resolution.
+//! square's boundary lines at full f32 resolution. The subjects, their domains and bounds are
+//! the catalogue's ([`catalogue::Warp2D`], [`catalogue::warps::Stressed`]).
 //!
 //! Inputs, all f32:
 //! - the grid `(i/4096, j/4096)`, `0 ≤ i, j < 4096` (512² in `--quick`);
@@ -18,20 +19,12 @@
 
 use std::thread;
 
-use mc_core::glam::{DVec2, DVec3, Vec2, Vec3};
-use mc_core::{Float, Sampler};
-use mc_hemisphere::{
-    ConcentricDisk, CosineHemisphere, CosinePowerLobe, PolarDisk, UniformCone, UniformHemisphere,
-    UniformSphere,
-};
-use mc_inversion::PiecewiseConstant2D;
+use mc_core::Float;
+
+use crate::catalogue::{self, warps::EPS, warps::Stressed};
 
 use super::report::{Report, Worst, f32_pair};
 use super::sweep::END;
-
-const EPS: f64 = f32::EPSILON as f64;
-/// How far from the seam, the poles and the edges the round-trip bound applies.
-const MARGIN: f32 = 1.0 / 256.0;
 
 /// The grid, boundary-line and corner inputs.
 fn inputs(quick: bool) -> Vec<[f32; 2]> {
@@ -89,39 +82,6 @@ fn pole_inputs() -> Vec<[f32; 2]> {
     points
 }
 
-/// What one evaluation of a warp at an f32 input gives.
-struct Evaluation {
-    /// The f32 sample, widened (disk points have z = 0).
-    point: [f64; 3],
-    /// Inside the warp's domain.
-    inside: bool,
-    /// `pdf(sample(u))`.
-    pdf: f32,
-    /// The relative difference of `sample_with_pdf` from `(sample, pdf(sample))` (∞ if the
-    /// points differ).
-    consistency: f64,
-    /// `invert(sample(u))`.
-    back: [f32; 2],
-    /// The f64 warp at the same input.
-    reference: [f64; 3],
-}
-
-/// One warp under test.
-struct Warp<'a> {
-    name: String,
-    eval: Box<dyn Fn([f32; 2]) -> Evaluation + Sync + 'a>,
-    /// Where the pdf may be 0 (documented).
-    zero_pdf_allowed: fn([f32; 2]) -> bool,
-    /// Where the round-trip bound applies.
-    round_trip_region: fn([f32; 2]) -> bool,
-    /// The round-trip bound in ε = 2⁻²³ (∞: measured only).
-    round_trip_bound: f64,
-    /// The allowed relative mismatch of `sample_with_pdf`'s density.
-    consistency_limit: f64,
-    /// Whether the pole-precision check applies (poles at u₀ → 0).
-    pole: bool,
-}
-
 #[derive(Clone, Copy, Default)]
 struct Stats {
     domain: Worst<[f32; 2]>,
@@ -147,7 +107,7 @@ impl Stats {
     }
 }
 
-fn check(warp: &Warp<'_>, points: &[[f32; 2]], poles: &[[f32; 2]]) -> Stats {
+fn check(warp: &Stressed, points: &[[f32; 2]], poles: &[[f32; 2]]) -> Stats {
     let mut st = Stats::default();
     for &u in points {
         let e = (warp.eval)(u);
@@ -191,7 +151,7 @@ fn check(warp: &Warp<'_>, points: &[[f32; 2]], poles: &[[f32; 2]]) -> Stats {
 }
 
 fn run_warp(
-    warp: &Warp<'_>,
+    warp: &Stressed,
     points: &[[f32; 2]],
     poles: &[[f32; 2]],
     threads: usize,
@@ -321,230 +281,33 @@ fn run_warp(
     }
 }
 
-fn v3(v: Vec3) -> [f64; 3] {
-    [f64::from(v.x), f64::from(v.y), f64::from(v.z)]
-}
-fn d3(v: DVec3) -> [f64; 3] {
-    [v.x, v.y, v.z]
-}
-fn v2(v: Vec2) -> [f64; 3] {
-    [f64::from(v.x), f64::from(v.y), 0.0]
-}
-fn d2(v: DVec2) -> [f64; 3] {
-    [v.x, v.y, 0.0]
-}
-fn widen(u: [f32; 2]) -> [f64; 2] {
-    [f64::from(u[0]), f64::from(u[1])]
-}
-fn unit(v: Vec3) -> bool {
-    (f64::from(v.length_squared()) - 1.0).abs() <= 8.0 * EPS
-}
-fn relative(a: f32, b: f32) -> f64 {
-    if a == b {
-        0.0
-    } else {
-        (f64::from(a) - f64::from(b)).abs() / f64::from(a.abs().max(b.abs()))
-    }
-}
-
-/// A direction warp available in both precisions.
-fn direction<'a, S32, S64>(
-    s32: &'a S32,
-    s64: &'a S64,
-    domain: impl Fn(Vec3) -> bool + Sync + 'a,
-) -> Box<dyn Fn([f32; 2]) -> Evaluation + Sync + 'a>
-where
-    S32: Sampler<f32, Uniform = [f32; 2], Point = Vec3> + Sync,
-    S64: Sampler<f64, Uniform = [f64; 2], Point = DVec3> + Sync,
-{
-    Box::new(move |u| {
-        let w = s32.sample(u);
-        let (w2, p2) = s32.sample_with_pdf(u);
-        let pdf = s32.pdf(w);
-        Evaluation {
-            point: v3(w),
-            inside: unit(w) && domain(w),
-            pdf,
-            consistency: if w2 == w {
-                relative(p2, pdf)
-            } else {
-                f64::INFINITY
-            },
-            back: s32.invert(w),
-            reference: d3(s64.sample(widen(u))),
-        }
-    })
-}
-
-/// A disk or rectangle warp available in both precisions.
-fn planar<'a, S32, S64>(
-    s32: &'a S32,
-    s64: &'a S64,
-    domain: impl Fn(Vec2) -> bool + Sync + 'a,
-) -> Box<dyn Fn([f32; 2]) -> Evaluation + Sync + 'a>
-where
-    S32: Sampler<f32, Uniform = [f32; 2], Point = Vec2> + Sync,
-    S64: Sampler<f64, Uniform = [f64; 2], Point = DVec2> + Sync,
-{
-    Box::new(move |u| {
-        let p = s32.sample(u);
-        let (p2, pdf2) = s32.sample_with_pdf(u);
-        let pdf = s32.pdf(p);
-        Evaluation {
-            point: v2(p),
-            inside: domain(p),
-            pdf,
-            consistency: if p2 == p {
-                relative(pdf2, pdf)
-            } else {
-                f64::INFINITY
-            },
-            back: s32.invert(p),
-            reference: d2(s64.sample(widen(u))),
-        }
-    })
-}
-
-fn away_from_seam_and_pole(u: [f32; 2]) -> bool {
-    u[0] >= MARGIN && u[1] >= MARGIN && u[1] <= 1.0 - MARGIN
-}
-fn away_from_seam_and_poles(u: [f32; 2]) -> bool {
-    away_from_seam_and_pole(u) && u[0] <= 1.0 - MARGIN
-}
-fn away_from_edges_and_centre(u: [f32; 2]) -> bool {
-    let inner = |x: f32| (MARGIN..=1.0 - MARGIN).contains(&x);
-    inner(u[0]) && inner(u[1]) && ((u[0] - 0.5).abs() >= MARGIN || (u[1] - 0.5).abs() >= MARGIN)
-}
-fn on_an_edge_at_zero(u: [f32; 2]) -> bool {
-    u[0] == 0.0 || u[1] == 0.0
-}
-fn nowhere(_: [f32; 2]) -> bool {
-    false
-}
-fn everywhere(_: [f32; 2]) -> bool {
-    true
-}
-
-/// Runs every warp and appends the rows.
+/// Runs every 2D warp subject of the catalogue ([`catalogue::Warp2D`]), in catalogue order, and
+/// appends the rows.
 pub fn run(quick: bool, threads: usize, report: &mut Report) {
     let points = inputs(quick);
     let poles = pole_inputs();
-    let in_disk = |p: Vec2| {
-        f64::from(p.x) * f64::from(p.x) + f64::from(p.y) * f64::from(p.y) <= 1.0 + 4.0 * EPS
-    };
-
-    let hemisphere = |w: Vec3| w.z >= 0.0;
-    let warps_hemi = [
-        Warp {
-            name: "UniformHemisphere".into(),
-            eval: direction(&UniformHemisphere, &UniformHemisphere, hemisphere),
-            zero_pdf_allowed: nowhere,
-            round_trip_region: away_from_seam_and_pole,
-            round_trip_bound: 4.0,
-            consistency_limit: 0.0,
-            pole: true,
-        },
-        Warp {
-            name: "CosineHemisphere".into(),
-            eval: direction(&CosineHemisphere, &CosineHemisphere, hemisphere),
-            zero_pdf_allowed: on_an_edge_at_zero,
-            round_trip_region: away_from_edges_and_centre,
-            round_trip_bound: 8.0,
-            consistency_limit: 0.0,
-            pole: false,
-        },
-        Warp {
-            name: "UniformSphere".into(),
-            eval: direction(&UniformSphere, &UniformSphere, |_| true),
-            zero_pdf_allowed: nowhere,
-            round_trip_region: away_from_seam_and_poles,
-            round_trip_bound: 4.0,
-            consistency_limit: 0.0,
-            pole: true,
-        },
-    ];
-    for w in &warps_hemi {
-        run_warp(w, &points, &poles, threads, report);
+    for (_, warp) in catalogue::warps_2d() {
+        for subject in (warp.stressed)() {
+            run_warp(&subject, &points, &poles, threads, report);
+        }
     }
+}
 
-    let exponent = 20.0f32;
-    let lobe32 = CosinePowerLobe::<f32>::new(exponent).expect("valid exponent");
-    let lobe64 = CosinePowerLobe::<f64>::new(f64::from(exponent)).expect("valid exponent");
-    let lobe = Warp {
-        name: format!("CosinePowerLobe({exponent})"),
-        eval: direction(&lobe32, &lobe64, hemisphere),
-        zero_pdf_allowed: nowhere,
-        round_trip_region: away_from_seam_and_pole,
-        round_trip_bound: 8.0,
-        consistency_limit: 64.0 * EPS * f64::from(exponent),
-        pole: true,
-    };
-    run_warp(&lobe, &points, &poles, threads, report);
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-    let theta = 0.3f32;
-    let cone32 = UniformCone::<f32>::from_half_angle(theta).expect("valid aperture");
-    let cone64 = UniformCone::<f64>::from_half_angle(f64::from(theta)).expect("valid aperture");
-    let cone = Warp {
-        name: format!("UniformCone(θmax = {theta})"),
-        eval: direction(&cone32, &cone64, |w| cone32.contains(w)),
-        zero_pdf_allowed: nowhere,
-        round_trip_region: away_from_seam_and_pole,
-        round_trip_bound: 8.0,
-        consistency_limit: 0.0,
-        pole: true,
-    };
-    run_warp(&cone, &points, &poles, threads, report);
-
-    let disks = [
-        Warp {
-            name: "ConcentricDisk".into(),
-            eval: planar(&ConcentricDisk, &ConcentricDisk, in_disk),
-            zero_pdf_allowed: nowhere,
-            round_trip_region: away_from_edges_and_centre,
-            round_trip_bound: 4.0,
-            consistency_limit: 0.0,
-            pole: false,
-        },
-        Warp {
-            name: "PolarDisk".into(),
-            eval: planar(&PolarDisk, &PolarDisk, in_disk),
-            zero_pdf_allowed: nowhere,
-            round_trip_region: away_from_seam_and_pole,
-            round_trip_bound: 4.0,
-            consistency_limit: 0.0,
-            pole: false,
-        },
-    ];
-    for w in &disks {
-        run_warp(w, &points, &poles, threads, report);
-    }
-
-    // An 8 × 6 environment map with zero cells and rows over [0, 2] × [−1, 1].
-    let (width, height) = (8usize, 6usize);
-    let values: Vec<f32> = (0..width * height)
-        .map(|k| {
-            if k % 7 == 3 || k / width == 2 {
-                0.0
-            } else {
-                1.0 + (k % 5) as f32
+    /// Every subject is evaluated at the centre of the square and lands in its domain.
+    #[test]
+    fn every_subject_evaluates() {
+        let mut names = Vec::new();
+        for (_, warp) in catalogue::warps_2d() {
+            for subject in (warp.stressed)() {
+                let e = (subject.eval)([0.3, 0.6]);
+                assert!(e.inside, "{}", subject.name);
+                names.push(subject.name);
             }
-        })
-        .collect();
-    let values64: Vec<f64> = values.iter().map(|&v| f64::from(v)).collect();
-    let map32 = PiecewiseConstant2D::<f32>::new(&values, width, height, [0.0, -1.0], [2.0, 1.0])
-        .expect("valid map");
-    let map64 = PiecewiseConstant2D::<f64>::new(&values64, width, height, [0.0, -1.0], [2.0, 1.0])
-        .expect("valid map");
-    let map = Warp {
-        name: "PiecewiseConstant2D(8×6, zero cells and row, on [0,2]×[−1,1])".into(),
-        eval: planar(&map32, &map64, |p| {
-            (0.0..=2.0).contains(&p.x) && (-1.0..=1.0).contains(&p.y)
-        }),
-        zero_pdf_allowed: nowhere,
-        round_trip_region: everywhere,
-        round_trip_bound: f64::INFINITY,
-        consistency_limit: 0.0,
-        pole: false,
-    };
-    run_warp(&map, &points, &poles, threads, report);
+        }
+        assert_eq!(names.len(), 8, "the stress suite's 2D subjects: {names:?}");
+    }
 }

@@ -1,12 +1,12 @@
-//! Shared test machinery: a deterministic hash generator, the catalogue of warps, integrators.
+//! Shared test machinery: a deterministic hash generator, edge inputs and grids, the domains of
+//! the direction warps and the contract of one sample, integrators. The list of warps the
+//! generic checks run on is xtask's catalogue (`xtask/src/catalogue/warp_checks.rs` includes
+//! this file by `#[path]`).
 #![allow(dead_code)]
 
 pub mod light;
 
 use mc_core::{Float, Sampler, Vector3};
-use mc_hemisphere::{
-    CosineHemisphere, CosinePowerLobe, UniformCone, UniformHemisphere, UniformSphere,
-};
 
 /// SplitMix64: a deterministic hash, enough for test inputs (mc-rng is written concurrently).
 pub struct Hash(pub u64);
@@ -79,122 +79,6 @@ pub enum Domain {
 /// A disk warp behind a trait object.
 pub type DynDisk<'a, F> = &'a dyn Sampler<F, Uniform = [F; 2], Point = <F as Float>::Vec2>;
 
-pub type DynWarp<F> = Box<dyn Sampler<F, Uniform = [F; 2], Point = <F as Float>::Vec3>>;
-
-pub struct DirectionWarp<F: Float> {
-    pub name: String,
-    pub warp: DynWarp<F>,
-    pub domain: Domain,
-    /// Relative tolerance of pdf(sample(u)) against sample_with_pdf(u).1.
-    pub pdf_rel_tol: f64,
-    /// Bound on |invert(sample(u)) − u| in units of ε, away from the seams.
-    pub invert_tol_eps: f64,
-    /// Whether the pole is at u₀ = 0 (polar-type map; u₁ is meaningless there).
-    pub polar: bool,
-    /// Lobe exponent, for the reference values.
-    pub exponent: Option<f64>,
-}
-
-pub const LOBE_EXPONENTS: [f64; 6] = [0.0, 1.0, 10.0, 1000.0, 5000.0, 1e6];
-
-/// Cones by 1 − cos θmax built through the three constructors.
-pub fn cones<F: Float>() -> Vec<(String, UniformCone<F>)> {
-    let sun = 0.27f64.to_radians();
-    vec![
-        ("cone cos=0.5".into(), UniformCone::new(F::HALF).unwrap()),
-        (
-            "cone cos=0 (hemisphere)".into(),
-            UniformCone::new(F::ZERO).unwrap(),
-        ),
-        (
-            "cone cos=-1 (sphere)".into(),
-            UniformCone::new(-F::ONE).unwrap(),
-        ),
-        (
-            "cone cos=-0.9".into(),
-            UniformCone::new(F::from_f64(-0.9)).unwrap(),
-        ),
-        (
-            "cone sun 0.27deg".into(),
-            UniformCone::from_half_angle(F::from_f64(sun)).unwrap(),
-        ),
-        (
-            "cone 1e-3 rad".into(),
-            UniformCone::from_half_angle(F::from_f64(1e-3)).unwrap(),
-        ),
-        (
-            "cone pi".into(),
-            UniformCone::from_half_angle(F::PI).unwrap(),
-        ),
-        (
-            "cone sin2=0.25 (30deg)".into(),
-            UniformCone::from_sin_squared_theta_max(F::from_f64(0.25)).unwrap(),
-        ),
-        (
-            "cone sin2=1e-8".into(),
-            UniformCone::from_sin_squared_theta_max(F::from_f64(1e-8)).unwrap(),
-        ),
-    ]
-}
-
-pub fn direction_warps<F: Float>() -> Vec<DirectionWarp<F>> {
-    let mut v: Vec<DirectionWarp<F>> = vec![
-        DirectionWarp {
-            name: "uniform hemisphere".into(),
-            warp: Box::new(UniformHemisphere),
-            domain: Domain::Hemisphere,
-            pdf_rel_tol: 0.0,
-            invert_tol_eps: 4.0,
-            polar: true,
-            exponent: None,
-        },
-        DirectionWarp {
-            name: "cosine hemisphere".into(),
-            warp: Box::new(CosineHemisphere),
-            domain: Domain::Hemisphere,
-            pdf_rel_tol: 0.0,
-            invert_tol_eps: 8.0,
-            polar: false,
-            exponent: None,
-        },
-        DirectionWarp {
-            name: "uniform sphere".into(),
-            warp: Box::new(UniformSphere),
-            domain: Domain::Sphere,
-            pdf_rel_tol: 0.0,
-            invert_tol_eps: 4.0,
-            polar: true,
-            exponent: None,
-        },
-    ];
-    for (name, cone) in cones::<F>() {
-        v.push(DirectionWarp {
-            name,
-            domain: Domain::Cone(cone.one_minus_cos_theta_max().into_f64()),
-            warp: Box::new(cone),
-            pdf_rel_tol: 0.0,
-            invert_tol_eps: 8.0,
-            polar: true,
-            exponent: None,
-        });
-    }
-    for n in LOBE_EXPONENTS {
-        v.push(DirectionWarp {
-            name: format!("cosine power n={n}"),
-            warp: Box::new(CosinePowerLobe::new(F::from_f64(n)).unwrap()),
-            domain: Domain::Hemisphere,
-            // exp(n·t) against exp(n·ln_1p(−(1 − cos θ))): a few ε times |n·t| ≤ ln 2^p.
-            pdf_rel_tol: 16.0
-                * (1.0 + F::MANTISSA_DIGITS as f64 * core::f64::consts::LN_2)
-                * eps::<F>(),
-            invert_tol_eps: 8.0,
-            polar: true,
-            exponent: Some(n),
-        });
-    }
-    v
-}
-
 /// Is the f64-widened direction inside the domain (with the crate's stated rounding slack)?
 pub fn in_domain<F: Float>(domain: Domain, w: F::Vec3) -> bool {
     match domain {
@@ -205,6 +89,52 @@ pub fn in_domain<F: Float>(domain: Domain, w: F::Vec3) -> bool {
             one_minus <= d * (1.0 + 8.0 * eps::<F>())
         }
     }
+}
+
+/// The shared contract on one sample of a direction warp whose domain is given: finite, unit
+/// length within 3ε, inside the domain, `pdf(sample(u))` within `pdf_rel_tol` of
+/// `sample_with_pdf`'s, and the round trip within 8ε away from the seams (and the pole of a
+/// polar map).
+pub fn contract<F: Float, S: Sampler<F, Uniform = [F; 2], Point = F::Vec3> + ?Sized>(
+    warp: &S,
+    domain: Domain,
+    u: [F; 2],
+    pdf_rel_tol: f64,
+    polar: bool,
+) -> Result<(), String> {
+    let (w, p) = warp.sample_with_pdf(u);
+    let c = to_f64::<F>(w);
+    if !c.iter().all(|v| v.is_finite()) {
+        return Err(format!("non-finite {c:?}"));
+    }
+    if !((norm(c) - 1.0).abs() <= 3.0 * eps::<F>()) {
+        return Err(format!("|w| = {}", norm(c)));
+    }
+    if !in_domain::<F>(domain, w) {
+        return Err(format!("{c:?} outside the domain"));
+    }
+    let q = warp.pdf(w);
+    if !(p.is_finite() && p >= F::ZERO) {
+        return Err(format!("bad pdf {p}"));
+    }
+    if !((q.into_f64() - p.into_f64()).abs() <= pdf_rel_tol * p.into_f64()) {
+        return Err(format!("{q} vs {p}"));
+    }
+    let (a, b) = (u[0].into_f64(), u[1].into_f64());
+    let seam = 1e-3;
+    let away = if polar {
+        a > seam && b > seam && b < 1.0 - seam
+    } else {
+        a > seam && b > seam && a < 1.0 - seam && b < 1.0 - seam
+    };
+    if away {
+        let v = warp.invert(w);
+        let e = (v[0].into_f64() - a).abs().max((v[1].into_f64() - b).abs());
+        if !(e <= 8.0 * eps::<F>()) {
+            return Err(format!("invert error {e:e}: {v:?} vs {u:?}"));
+        }
+    }
+    Ok(())
 }
 
 pub fn to_f64<F: Float>(w: F::Vec3) -> [f64; 3] {
