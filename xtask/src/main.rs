@@ -32,7 +32,7 @@ mod stress;
 mod suite;
 mod validate;
 
-use cli::{Command, Stop, flag, option};
+use cli::Stop;
 
 /// The subcommands, with what `cargo xtask --help` says of each.
 const COMMANDS: &[(&str, &str)] = &[
@@ -55,88 +55,6 @@ const COMMANDS: &[(&str, &str)] = &[
     ),
 ];
 
-/// The command line of `cargo xtask bench` (checked here; `bench` reads the values).
-const BENCH: Command = Command {
-    name: "bench",
-    about: "Run time against error of every configuration on every problem: RMSE over R \
-replicates at N = 2⁴ … 2^K, wall time, slopes, efficiency; writes target/bench/report.md and \
-the plots. `--peers` runs the criterion benches against their peers instead (see `bench --peers --help`).",
-    args: &[],
-    options: &[
-        flag("quick", "N ≤ 2¹⁴ and a 1 s budget per level"),
-        flag(
-            "smoke",
-            "N ≤ 2⁶, R = 4: every path in seconds, figures meaningless",
-        ),
-        option(
-            "replicates",
-            "R",
-            "independent replicates (≥ 2; default 30)",
-        ),
-        option("max-log2", "K", "the largest N is 2^K (4..=24)"),
-        option("seed", "S", "the seed (default 2026)"),
-        option(
-            "budget",
-            "SECONDS",
-            "stop growing N once a level would take longer",
-        ),
-        option("out", "DIR", "where the report goes (default target/bench)"),
-        flag(
-            "peers",
-            "the ratio table against the peers instead (see `bench --peers --help`)",
-        ),
-    ],
-    free_options: None,
-};
-
-/// The command line of `cargo xtask bench --peers`.
-const BENCH_PEERS: Command = Command {
-    name: "bench --peers",
-    about: "Runs every criterion bench of montecarlo-benches side by side with its peers and \
-writes target/bench/ratios.md: ours/peer in f32 and f64, the target and whether it is met. \
-Exit code 1 if an estimate is missing.",
-    args: &[],
-    options: &[
-        flag("quick", "criterion's --warm-up-time 1 --measurement-time 2"),
-        option(
-            "only",
-            "BENCH[,BENCH...]",
-            "only these benches, in this order",
-        ),
-        flag(
-            "no-run",
-            "build the table from the estimates already on disk",
-        ),
-        option("criterion-dir", "DIR", "where criterion's estimates are"),
-        option("out", "DIR", "where the table goes (default target/bench)"),
-    ],
-    free_options: None,
-};
-
-/// The words of a command line `bench` reads: as given (the ratio table quotes them), with
-/// `--name=value` split into `--name value`.
-fn normalized(args: &[String]) -> Vec<String> {
-    args.iter()
-        .flat_map(
-            |a| match a.strip_prefix("--").and_then(|b| b.split_once('=')) {
-                Some((name, value)) => vec![format!("--{name}"), value.to_string()],
-                None => vec![a.clone()],
-            },
-        )
-        .collect()
-}
-
-/// `cargo xtask bench ...`: checked by [`BENCH`] or [`BENCH_PEERS`], then run by [`bench::main`].
-fn bench(args: &[String]) -> Result<i32, Stop> {
-    if args.iter().any(|a| a == "--peers") {
-        let rest: Vec<String> = args.iter().filter(|a| *a != "--peers").cloned().collect();
-        BENCH_PEERS.parse(&rest)?;
-    } else {
-        BENCH.parse(args)?;
-    }
-    Ok(bench::main(&normalized(args)))
-}
-
 /// `cargo xtask --help`.
 fn help() -> String {
     let mut text = String::from("usage: cargo xtask <COMMAND> [OPTIONS]\n\nCommands:\n");
@@ -158,7 +76,7 @@ fn run(args: &[String]) -> i32 {
         "validate" => validate::main(rest),
         "sample" => sample::main(rest),
         "stress" => stress::main(rest),
-        "bench" => bench(rest).unwrap_or_else(|stop| stop.report()),
+        "bench" => bench::main(rest),
         "generate" => generate::main(rest),
         "--help" | "-h" | "help" => match rest.first() {
             Some(command) if command != "--help" => {
@@ -184,6 +102,7 @@ fn main() {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use cli::Command;
 
     /// Every subcommand's command line, as `--help` shows it.
     fn commands() -> [&'static Command; 6] {
@@ -191,8 +110,8 @@ mod tests {
             &validate::COMMAND,
             &sample::COMMAND,
             &stress::COMMAND,
-            &BENCH,
-            &BENCH_PEERS,
+            &bench::COMMAND,
+            &bench::PEERS_COMMAND,
             &generate::COMMAND,
         ]
     }
@@ -243,8 +162,8 @@ mod tests {
             (&validate::COMMAND, "--quik", "--quick"),
             (&validate::COMMAND, "--seeds", "--seed"),
             (&stress::COMMAND, "--thread", "--threads"),
-            (&BENCH, "--replicate", "--replicates"),
-            (&BENCH_PEERS, "--no-runs", "--no-run"),
+            (&bench::COMMAND, "--replicate", "--replicates"),
+            (&bench::PEERS_COMMAND, "--no-runs", "--no-run"),
             (&generate::COMMAND, "--quick", ""),
         ] {
             let Err(stop) = command.parse(&words(&format!("{typo} 1"))) else {
@@ -279,21 +198,11 @@ mod tests {
         assert_eq!(run(&words("stress --only nothing")), cli::BAD_INPUT);
         assert_eq!(run(&words("bench --max-log2")), cli::BAD_INPUT);
         assert_eq!(run(&words("bench --peers --bogus")), cli::BAD_INPUT);
+        assert_eq!(run(&words("bench --replicates 1")), cli::BAD_INPUT);
+        assert_eq!(run(&words("bench --peers --only nope")), cli::BAD_INPUT);
         assert_eq!(run(&words("generate sobol")), cli::BAD_INPUT);
         assert_eq!(run(&words("sample --list extra")), cli::BAD_INPUT);
         assert_eq!(run(&words("help stress")), cli::SUCCESS);
         assert_eq!(run(&words("stress --help")), cli::SUCCESS);
-    }
-
-    #[test]
-    fn bench_gets_its_words_in_order_with_values_split() {
-        assert_eq!(
-            normalized(&words("--seed=4 --quick --out=a=b")),
-            words("--seed 4 --quick --out a=b")
-        );
-        assert_eq!(
-            normalized(&words("--only rng,alias --peers --no-run")),
-            words("--only rng,alias --peers --no-run")
-        );
     }
 }

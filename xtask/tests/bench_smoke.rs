@@ -49,9 +49,34 @@ fn bench_smoke_writes_the_report_and_the_plots() {
 
 #[test]
 fn bench_rejects_unknown_options() {
-    let status = Command::new(env!("CARGO_BIN_EXE_xtask"))
-        .args(["bench", "--no-such-option"])
-        .status()
-        .expect("the xtask binary runs");
-    assert!(!status.success());
+    // Bad input exits with 2 and one line on stderr, from the one parser of both commands.
+    for (args, message) in [
+        (
+            &["bench", "--no-such-option"][..],
+            "error: unknown option `--no-such-option`",
+        ),
+        (&["bench", "--smok"], "did you mean `--smoke`?"),
+        (
+            &["bench", "--replicates", "1"],
+            "error: --replicates: `1` is not a count ≥ 2",
+        ),
+        (&["bench", "--max-log2=30"], "`30` is not in 4..=24"),
+        (
+            &["bench", "--peers", "--replicates", "4"],
+            "unknown option `--replicates`",
+        ),
+        (
+            &["bench", "--only", "rgn", "--peers"],
+            "error: --only: no bench `rgn` (one of rng, exponential",
+        ),
+    ] {
+        let output = Command::new(env!("CARGO_BIN_EXE_xtask"))
+            .args(args)
+            .output()
+            .expect("the xtask binary runs");
+        let err = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(message), "{args:?}: {err}");
+    }
 }

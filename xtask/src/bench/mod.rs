@@ -29,8 +29,9 @@ mod study;
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
-use std::process::ExitCode;
 use std::time::Instant;
+
+use crate::cli::{self, Command, Parsed, Stop, flag, option};
 
 use montecarlo::estimate::{
     Accumulator, Estimator, StoppingRule, replicated, run_replicated_until, run_until,
@@ -40,7 +41,8 @@ use problems::{Family, Genz, Scene};
 use report::{ProblemReport, slope, time_to_target};
 use study::{Problem, replicate_seed};
 
-struct Options {
+/// The study's options.
+pub struct Options {
     smoke: bool,
     quick: bool,
     replicates: u64,
@@ -50,61 +52,53 @@ struct Options {
     budget_seconds: f64,
 }
 
-const USAGE: &str = "usage: cargo xtask bench [--quick] [--smoke] [--replicates R] [--max-log2 K] [--seed S] [--budget SECONDS] [--out DIR]\n       cargo xtask bench --peers [--quick] [--only BENCH[,BENCH...]] [--no-run] [--criterion-dir DIR] [--out DIR]";
+/// The command line of `cargo xtask bench`.
+pub const COMMAND: Command = Command {
+    name: "bench",
+    about: "Run time against error of every configuration on every problem: RMSE over R \
+replicates at N = 2⁴ … 2^K, wall time, slopes, efficiency; writes target/bench/report.md and \
+the plots. `--peers` runs the criterion benches against their peers instead (see `bench --peers --help`).",
+    args: &[],
+    options: &[
+        flag("quick", "N ≤ 2¹⁴ and a 1 s budget per level"),
+        flag(
+            "smoke",
+            "N ≤ 2⁶, R = 4: every path in seconds, figures meaningless",
+        ),
+        option(
+            "replicates",
+            "R",
+            "independent replicates (≥ 2; default 30, 4 with --smoke)",
+        ),
+        option(
+            "max-log2",
+            "K",
+            "the largest N is 2^K (4..=24; default 20, 14 with --quick, 6 with --smoke)",
+        ),
+        option("seed", "S", "the seed (default 2026)"),
+        option(
+            "budget",
+            "SECONDS",
+            "stop growing N once a level would take longer (> 0; default 60, 1 with --quick, 0.5 with --smoke)",
+        ),
+        option("out", "DIR", "where the report goes (default target/bench)"),
+        flag(
+            "peers",
+            "the ratio table against the peers instead (see `bench --peers --help`)",
+        ),
+    ],
+    free_options: None,
+};
 
-fn parse(args: &[String]) -> Result<Options, String> {
-    let mut quick = false;
-    let mut smoke = false;
-    let mut replicates = None;
-    let mut max_log2 = None;
-    let mut seed = 2026;
-    let mut budget = None;
-    let mut out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/bench");
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut value = |name: &str| {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{name} needs a value"))
-        };
-        match a.as_str() {
-            "--quick" => quick = true,
-            "--smoke" => smoke = true,
-            "--replicates" => {
-                let v = value("--replicates")?;
-                replicates = Some(
-                    v.parse::<u64>()
-                        .ok()
-                        .filter(|&r| r >= 2)
-                        .ok_or_else(|| format!("--replicates: `{v}` is not a count ≥ 2"))?,
-                );
-            }
-            "--max-log2" => {
-                let v = value("--max-log2")?;
-                max_log2 = Some(
-                    v.parse::<u32>()
-                        .ok()
-                        .filter(|k| (4..=24).contains(k))
-                        .ok_or_else(|| format!("--max-log2: `{v}` is not in 4..=24"))?,
-                );
-            }
-            "--seed" => {
-                let v = value("--seed")?;
-                seed = v
-                    .parse()
-                    .map_err(|_| format!("--seed: `{v}` is not a u64"))?;
-            }
-            "--out" => out = value("--out")?.into(),
-            "--budget" => {
-                let v = value("--budget")?;
-                budget = Some(v.parse::<f64>().ok().filter(|b| *b > 0.0).ok_or_else(|| {
-                    format!("--budget: `{v}` is not a positive number of seconds")
-                })?);
-            }
-            "--help" | "-h" => return Err(USAGE.into()),
-            other => return Err(format!("unknown option `{other}`\n{USAGE}")),
-        }
-    }
+pub use peers::COMMAND as PEERS_COMMAND;
+
+/// The study's options from its parsed command line (`--peers` is [`main`]'s to route).
+fn options(p: &Parsed) -> Result<Options, Stop> {
+    let smoke = p.flag("smoke");
+    let quick = p.flag("quick");
+    let replicates = p.parse("replicates", "a count ≥ 2", |&r: &u64| r >= 2)?;
+    let max_log2 = p.parse("max-log2", "in 4..=24", |k: &u32| (4..=24).contains(k))?;
+    let budget = p.parse("budget", "a positive number of seconds", |&b: &f64| b > 0.0)?;
     let default_log2 = if smoke {
         6
     } else if quick {
@@ -117,8 +111,11 @@ fn parse(args: &[String]) -> Result<Options, String> {
         quick,
         replicates: replicates.unwrap_or(if smoke { 4 } else { 30 }),
         max_log2: max_log2.unwrap_or(default_log2),
-        seed,
-        out,
+        seed: p.parse("seed", "a u64", |_| true)?.unwrap_or(2026),
+        out: p.value("out").map_or_else(
+            || PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/bench"),
+            PathBuf::from,
+        ),
         budget_seconds: budget.unwrap_or(if smoke {
             0.5
         } else if quick {
@@ -337,34 +334,34 @@ fn adaptive(
     })
 }
 
-/// `cargo xtask bench ARGS`: the ratio table with `--peers`, else the study; the exit code.
+/// `cargo xtask bench ARGS`: the ratio table with `--peers` (the other words parsed by
+/// [`PEERS_COMMAND`]), else the study (parsed by [`COMMAND`]); the exit code (2 on bad input).
 pub fn main(args: &[String]) -> i32 {
-    if let Some(at) = args.iter().position(|a| a == "--peers") {
-        let mut rest = args.to_vec();
-        rest.remove(at);
-        peers::run(&rest)
+    let result = if args.iter().any(|a| a == "--peers") {
+        let rest: Vec<String> = args.iter().filter(|a| *a != "--peers").cloned().collect();
+        PEERS_COMMAND
+            .parse(&rest)
+            .and_then(|p| peers::options(&p))
+            .map(|o| peers::run(&o, &rest))
     } else {
-        i32::from(run(args) != ExitCode::SUCCESS)
-    }
+        COMMAND
+            .parse(args)
+            .and_then(|p| options(&p))
+            .map(|o| run(&o))
+    };
+    result.unwrap_or_else(|stop| stop.report())
 }
 
-/// Runs the study; see the module docs.
-pub fn run(args: &[String]) -> ExitCode {
-    let options = match parse(args) {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::from(2);
-        }
-    };
-    match study_and_report(&options) {
+/// Runs the study; see the module docs. The exit code: 0, or 1 if it could not finish.
+pub fn run(options: &Options) -> i32 {
+    match study_and_report(options) {
         Ok(path) => {
             println!("report: {}", path.display());
-            ExitCode::SUCCESS
+            cli::SUCCESS
         }
         Err(e) => {
             eprintln!("error: {e}");
-            ExitCode::FAILURE
+            cli::FAILED
         }
     }
 }
@@ -675,6 +672,7 @@ fn render(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::Path;
 
     #[test]
     fn the_oracle_is_the_smallest_power_of_2_that_meets_the_tolerance() {
@@ -708,5 +706,88 @@ mod tests {
             oracle_calls: Some(oracle),
         };
         assert_eq!(row.calls_over_oracle(), "1.50×");
+    }
+
+    fn words(line: &str) -> Vec<String> {
+        line.split_whitespace().map(String::from).collect()
+    }
+
+    /// The study's options of `bench LINE`, through [`COMMAND`].
+    fn parsed(line: &str) -> Result<Options, Stop> {
+        options(&COMMAND.parse(&words(line))?)
+    }
+
+    fn bad(line: &str) -> String {
+        match parsed(line) {
+            Err(Stop::Bad(message)) => message,
+            Err(stop) => panic!("`{line}`: {stop:?}"),
+            Ok(_) => panic!("`{line}` should be bad input"),
+        }
+    }
+
+    /// (smoke, quick, replicates, max_log2, seed, budget_seconds).
+    fn figures(o: &Options) -> (bool, bool, u64, u32, u64, f64) {
+        (
+            o.smoke,
+            o.quick,
+            o.replicates,
+            o.max_log2,
+            o.seed,
+            o.budget_seconds,
+        )
+    }
+
+    #[test]
+    fn every_option_parses_to_its_value_through_the_spec() {
+        let o = parsed("").unwrap();
+        assert_eq!(figures(&o), (false, false, 30, 20, 2026, 60.0));
+        let default_out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/bench");
+        assert_eq!(o.out, default_out);
+        assert_eq!(
+            figures(&parsed("--quick").unwrap()),
+            (false, true, 30, 14, 2026, 1.0)
+        );
+        assert_eq!(
+            figures(&parsed("--smoke").unwrap()),
+            (true, false, 4, 6, 2026, 0.5)
+        );
+        assert_eq!(
+            figures(&parsed("--smoke --quick").unwrap()),
+            (true, true, 4, 6, 2026, 0.5),
+            "--smoke wins"
+        );
+        let o = parsed("--smoke --replicates 2 --max-log2=24 --seed 18446744073709551615 --budget 2.5 --out /x/y")
+            .unwrap();
+        assert_eq!(figures(&o), (true, false, 2, 24, u64::MAX, 2.5));
+        assert_eq!(o.out, Path::new("/x/y"));
+        assert_eq!(parsed("--max-log2 4").unwrap().max_log2, 4);
+        assert_eq!(parsed("--budget 1e-3").unwrap().budget_seconds, 1e-3);
+    }
+
+    #[test]
+    fn values_out_of_range_are_bad_input_that_says_the_range() {
+        let see = " (see `cargo xtask bench --help`)";
+        for (line, message) in [
+            ("--replicates 1", "--replicates: `1` is not a count ≥ 2"),
+            ("--replicates x", "--replicates: `x` is not a count ≥ 2"),
+            ("--max-log2 3", "--max-log2: `3` is not in 4..=24"),
+            ("--max-log2 25", "--max-log2: `25` is not in 4..=24"),
+            ("--seed -1", "--seed: `-1` is not a u64"),
+            (
+                "--budget 0",
+                "--budget: `0` is not a positive number of seconds",
+            ),
+            (
+                "--budget NaN",
+                "--budget: `NaN` is not a positive number of seconds",
+            ),
+        ] {
+            assert_eq!(bad(line), format!("{message}{see}"), "{line}");
+        }
+        assert!(bad("--seed").contains("--seed needs a value"));
+        assert!(bad("--replicate 3").contains("did you mean `--replicates`?"));
+        assert_eq!(main(&words("--replicates 1")), cli::BAD_INPUT);
+        assert_eq!(main(&words("--peers --only nope")), cli::BAD_INPUT);
+        assert_eq!(main(&words("--peers --help")), cli::SUCCESS);
     }
 }

@@ -35,8 +35,36 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Instant, SystemTime};
 
-/// The usage line of `--peers`.
-pub const USAGE: &str = "usage: cargo xtask bench --peers [--quick] [--only BENCH[,BENCH...]] [--no-run] [--criterion-dir DIR] [--out DIR]";
+use crate::cli;
+
+/// The command line of `cargo xtask bench --peers` (the words after `bench`, less `--peers`).
+pub const COMMAND: cli::Command = cli::Command {
+    name: "bench --peers",
+    about: "Runs every criterion bench of montecarlo-benches side by side with its peers and \
+writes target/bench/ratios.md: ours/peer in f32 and f64, the target and whether it is met. \
+Exit code 1 if an estimate is missing.",
+    args: &[],
+    options: &[
+        cli::flag("quick", "criterion's --warm-up-time 1 --measurement-time 2"),
+        cli::option(
+            "only",
+            "BENCH[,BENCH...]",
+            "only these benches and their rows (rng, exponential, distributions, sphere, tables, \
+sobol, accumulator, parallel; run in that order)",
+        ),
+        cli::flag(
+            "no-run",
+            "build the table from the estimates already on disk",
+        ),
+        cli::option(
+            "criterion-dir",
+            "DIR",
+            "where criterion's estimates are (default target/bench/criterion)",
+        ),
+        cli::option("out", "DIR", "where the table goes (default target/bench)"),
+    ],
+    free_options: None,
+};
 
 /// The criterion arguments of `--quick`.
 const QUICK_ARGUMENTS: [&str; 5] = ["--warm-up-time", "1", "--measurement-time", "2", "--noplot"];
@@ -880,7 +908,8 @@ fn machine() -> String {
     )
 }
 
-struct Options {
+/// The options of `--peers`.
+pub struct Options {
     quick: bool,
     only: Vec<Bench>,
     run: bool,
@@ -900,54 +929,56 @@ fn target_dir() -> PathBuf {
         .map_or_else(|| workspace_root().join("target"), PathBuf::from)
 }
 
-fn parse(args: &[String]) -> Result<Options, String> {
-    let mut o = Options {
-        quick: false,
-        only: Vec::new(),
-        run: true,
-        criterion_dir: target_dir().join("bench").join("criterion"),
-        out: target_dir().join("bench"),
-    };
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let mut value = |name: &str| {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{name} needs a value"))
-        };
-        match a.as_str() {
-            "--quick" => o.quick = true,
-            "--no-run" => o.run = false,
-            "--only" => {
-                for name in value("--only")?.split(',').filter(|s| !s.is_empty()) {
-                    let bench = Bench::from_name(name).ok_or_else(|| {
-                        let names: Vec<&str> = Bench::ALL.iter().map(|b| b.name()).collect();
-                        format!("--only: no bench `{name}` (one of {})", names.join(", "))
-                    })?;
-                    if !o.only.contains(&bench) {
-                        o.only.push(bench);
-                    }
-                }
-            }
-            "--criterion-dir" => o.criterion_dir = value("--criterion-dir")?.into(),
-            "--out" => o.out = value("--out")?.into(),
-            "--help" | "-h" => return Err(USAGE.into()),
-            other => return Err(format!("unknown option `{other}`\n{USAGE}")),
+/// The options of `--peers` from its parsed command line.
+pub fn options(p: &cli::Parsed) -> Result<Options, cli::Stop> {
+    let mut only = Vec::new();
+    for name in p.value("only").unwrap_or_default().split(',') {
+        if name.is_empty() {
+            continue;
+        }
+        let names = Bench::ALL.map(Bench::name);
+        let bench = Bench::from_name(name).ok_or_else(|| {
+            p.bad(format!(
+                "--only: no bench `{name}` (one of {}){}",
+                names.join(", "),
+                cli::suggestion(name, names)
+            ))
+        })?;
+        if !only.contains(&bench) {
+            only.push(bench);
         }
     }
-    Ok(o)
+    Ok(Options {
+        quick: p.flag("quick"),
+        only,
+        run: !p.flag("no-run"),
+        criterion_dir: p.value("criterion-dir").map_or_else(
+            || target_dir().join("bench").join("criterion"),
+            PathBuf::from,
+        ),
+        out: p
+            .value("out")
+            .map_or_else(|| target_dir().join("bench"), PathBuf::from),
+    })
 }
 
-/// Runs `--peers` with the other arguments; see the module docs. The exit code: 0, 1 if an
-/// estimate is missing or a bench failed (after writing the table), 2 on a bad option.
-pub fn run(args: &[String]) -> i32 {
-    let options = match parse(args) {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return 2;
-        }
-    };
+/// The words of a command line as the ratio table quotes them: as given, with `--name=value`
+/// split into `--name value`.
+fn quoted(args: &[String]) -> Vec<String> {
+    args.iter()
+        .flat_map(
+            |a| match a.strip_prefix("--").and_then(|b| b.split_once('=')) {
+                Some((name, value)) => vec![format!("--{name}"), value.to_string()],
+                None => vec![a.clone()],
+            },
+        )
+        .collect()
+}
+
+/// Runs `--peers` with `options`, parsed from `args` (the words after `bench`, less `--peers`,
+/// which the table quotes); see the module docs. The exit code: 0, or 1 if an estimate is
+/// missing or a bench failed (after writing the table).
+pub fn run(options: &Options, args: &[String]) -> i32 {
     let started = SystemTime::now();
     let clock = Instant::now();
     let benches: Vec<Bench> = if options.only.is_empty() {
@@ -1034,9 +1065,9 @@ pub fn run(args: &[String]) -> i32 {
     }
 
     let mut command = String::from("cargo xtask bench --peers");
-    for a in args {
+    for a in quoted(args) {
         command.push(' ');
-        command.push_str(a);
+        command.push_str(&a);
     }
     let bench_names: Vec<&str> = benches.iter().map(|b| b.name()).collect();
     let ran = if options.run {
@@ -1294,14 +1325,72 @@ mod tests {
         assert_eq!(utc_date_time(4_107_542_400), "2100-03-01 00:00 UTC");
     }
 
+    fn words(line: &str) -> Vec<String> {
+        line.split_whitespace().map(String::from).collect()
+    }
+
+    /// The options of `bench --peers LINE`, through [`COMMAND`].
+    fn parsed(line: &str) -> Result<Options, cli::Stop> {
+        options(&COMMAND.parse(&words(line))?)
+    }
+
+    fn bad(line: &str) -> String {
+        match parsed(line) {
+            Err(cli::Stop::Bad(message)) => message,
+            Err(stop) => panic!("`{line}`: {stop:?}"),
+            Ok(_) => panic!("`{line}` should be bad input"),
+        }
+    }
+
     #[test]
-    fn options_reject_unknown_benches_and_keep_the_order_of_the_run() {
-        let args = |s: &[&str]| s.iter().map(|a| a.to_string()).collect::<Vec<_>>();
-        assert!(parse(&args(&["--only", "nope"])).is_err());
-        assert!(parse(&args(&["--only"])).is_err());
-        assert!(parse(&args(&["--bogus"])).is_err());
-        let o = parse(&args(&["--only", "sobol,rng,sobol", "--quick", "--no-run"])).unwrap();
-        assert_eq!(o.only, vec![Bench::Sobol, Bench::Rng]);
+    fn every_option_parses_to_its_value_through_the_spec() {
+        let o = parsed("").unwrap();
+        assert!(!o.quick && o.run && o.only.is_empty());
+        assert_eq!(
+            o.criterion_dir,
+            target_dir().join("bench").join("criterion")
+        );
+        assert_eq!(o.out, target_dir().join("bench"));
+        let o = parsed("--quick --only sobol,rng,sobol --no-run --criterion-dir /c/d --out=/o/p")
+            .unwrap();
         assert!(o.quick && !o.run);
+        assert_eq!(o.only, [Bench::Sobol, Bench::Rng], "as given, once each");
+        assert_eq!(o.criterion_dir, Path::new("/c/d"));
+        assert_eq!(o.out, Path::new("/o/p"));
+        // Empty names are skipped: `--only ,` is every bench.
+        assert!(parsed("--only ,").unwrap().only.is_empty());
+        let every = Bench::ALL.map(Bench::name).join(",");
+        assert_eq!(parsed(&format!("--only {every}")).unwrap().only, Bench::ALL);
+    }
+
+    #[test]
+    fn options_reject_unknown_benches_with_the_list_of_names() {
+        assert_eq!(
+            bad("--only rng,nope"),
+            "--only: no bench `nope` (one of rng, exponential, distributions, sphere, tables, \
+sobol, accumulator, parallel) (see `cargo xtask bench --peers --help`)"
+        );
+        assert!(bad("--only sobl").contains("did you mean `sobol`?"));
+        assert!(bad("--only").contains("--only needs a value"));
+        assert!(bad("--bogus").starts_with("unknown option `--bogus`"));
+        assert!(bad("--no-run=yes").contains("takes no value"));
+        let Err(cli::Stop::Help(help)) = parsed("--no-run --help") else {
+            panic!("--help is help")
+        };
+        for b in Bench::ALL {
+            assert!(help.contains(b.name()), "--help names `{}`", b.name());
+        }
+    }
+
+    #[test]
+    fn the_table_quotes_the_words_as_given_with_values_split() {
+        assert_eq!(
+            quoted(&words("--only=rng,alias --quick --out=a=b")),
+            words("--only rng,alias --quick --out a=b")
+        );
+        assert_eq!(
+            quoted(&words("--no-run --only rng")),
+            words("--no-run --only rng")
+        );
     }
 }
