@@ -136,7 +136,8 @@ pub fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
     candidates
         .into_iter()
         .map(|c| (crate::registry::edit_distance(c, name), c))
-        .filter(|&(d, _)| d <= 3 && d < name.chars().count().max(2))
+        // At most 3 edits, and at most a third of the name: `--bogus` suggests nothing.
+        .filter(|&(d, _)| d <= 3 && d <= (name.chars().count() + 2) / 3)
         .min()
         .map(|(_, c)| c)
 }
@@ -441,6 +442,9 @@ mod tests {
             "`s` begins two names"
         );
         assert!(bad("-q").contains("unknown option `-q`"));
+        // Three edits from `out`, but more than a third of the name: no suggestion.
+        assert_eq!(super::closest("bogus", ["out", "quick"]), None);
+        assert_eq!(super::closest("seeds", ["seed"]), Some("seed"));
     }
 
     #[test]
