@@ -137,7 +137,7 @@ pub fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         .into_iter()
         .map(|c| (crate::registry::edit_distance(c, name), c))
         // At most 3 edits, and at most a third of the name: `--bogus` suggests nothing.
-        .filter(|&(d, _)| d <= 3 && d <= (name.chars().count() + 2) / 3)
+        .filter(|&(d, _)| d <= 3 && d <= name.chars().count().div_ceil(3))
         .min()
         .map(|(_, c)| c)
 }
