@@ -31,6 +31,8 @@ mod canonical;
 mod float;
 pub mod kernels;
 mod methods;
+#[cfg(feature = "rand")]
+pub mod rand_uniform;
 mod safe;
 mod sampler;
 pub mod ulp;

@@ -39,24 +39,8 @@ use crate::{
     UniformSphere, UniformTriangle,
 };
 
-/// One canonical uniform in `[0, 1)` from `rng`: the top 24 (f32) or 53 (f64) bits of one
-/// draw, times 2⁻²⁴ or 2⁻⁵³.
-#[inline]
-pub fn canonical<F: Float, R: Rng + ?Sized>(rng: &mut R) -> F {
-    if F::MANTISSA_DIGITS <= 32 {
-        F::from_canonical_u32(rng.next_u32())
-    } else {
-        F::from_canonical_u64(rng.next_u64())
-    }
-}
-
-/// Two canonical uniforms `[u₀, u₁]` from `rng`, `u₀` drawn first.
-#[inline]
-pub fn canonical_2d<F: Float, R: Rng + ?Sized>(rng: &mut R) -> [F; 2] {
-    let u0 = canonical(rng);
-    let u1 = canonical(rng);
-    [u0, u1]
-}
+/// The canonical uniforms these impls draw, from mc-core (one definition for every sampler crate).
+pub use mc_core::rand_uniform::{canonical, canonical_2d};
 
 /// The unit-struct warps: one impl per precision (the point type names it).
 macro_rules! parameterless {

@@ -15,24 +15,8 @@ use crate::{Bilinear, Exponential, Linear, Tent, TruncatedExponential};
 use crate::{BilinearSlice, IrregularPiecewiseLinear1D, PiecewiseBilinear2D};
 use crate::{LogNormal, Logistic, Normal, StandardNormal, TrimmedLogistic};
 
-/// One canonical uniform in `[0, 1)` from `rng`.
-#[inline]
-pub fn canonical<F: Float, R: Rng + ?Sized>(rng: &mut R) -> F {
-    if F::MANTISSA_DIGITS <= 32 {
-        F::from_canonical_u32(rng.next_u32())
-    } else {
-        F::from_canonical_u64(rng.next_u64())
-    }
-}
-
-/// Two canonical uniforms `[u₀, u₁]` from `rng`, `u₀` drawn first (the order every 2D
-/// sampler here consumes them in).
-#[inline]
-pub fn canonical_2d<F: Float, R: Rng + ?Sized>(rng: &mut R) -> [F; 2] {
-    let u0 = canonical(rng);
-    let u1 = canonical(rng);
-    [u0, u1]
-}
+/// The canonical uniforms these impls draw, from mc-core (one definition for every sampler crate).
+pub use mc_core::rand_uniform::{canonical, canonical_2d};
 
 macro_rules! continuous {
     ($($t:ident),*) => {$(
