@@ -2,7 +2,7 @@
 //! and flagging the integrands whose t-intervals under-cover (x^(−1/2) at the cube's edge, a
 //! call payoff after an inverse-normal map) far more often than a smooth one.
 
-use mc_core::{Float, UniformSource};
+use mc_core::UniformSource;
 use mc_estimate::*;
 use mc_inversion::StandardNormal;
 use mc_qmc::{Sequence, Sobol, SobolScramble};
@@ -116,35 +116,49 @@ fn variance_spread_is_the_largest_term_variance_over_their_mean() {
     assert!(single.variance_spread.is_nan() && single.has_unstable_variance());
 }
 
+/// The reports of 200 seeds, each 8 replicates of `points` Owen-scrambled Sobol points of `f`
+/// on [0, 1), the replicate scrambles derived from the seed.
+fn reports(points: u64, f: impl Fn(f64) -> f64 + Copy) -> Vec<ReplicatedEstimate> {
+    (0..200u64)
+        .map(|seed| {
+            let mut estimator = UniformInterval::new(0.0f64, 1.0, f).unwrap();
+            replicated_with_diagnostics(
+                &mut estimator,
+                |r| {
+                    Sequence::strict(Sobol::new(
+                        SobolScramble::Owen,
+                        mc_qmc::replicate_seed(seed, r),
+                    ))
+                },
+                8,
+                points,
+                NonFinitePolicy::Reject,
+            )
+            .unwrap()
+        })
+        .collect()
+}
+
+/// The fraction of `reports` for which `holds` is true.
+fn fraction(reports: &[ReplicatedEstimate], holds: impl Fn(&ReplicatedEstimate) -> bool) -> f64 {
+    reports.iter().filter(|&report| holds(report)).count() as f64 / reports.len() as f64
+}
+
 /// The fraction of 200 seeds whose 8 replicates of 512 Owen-scrambled Sobol points are flagged
 /// fragile, and the fraction whose t-interval covers `truth`.
 fn fragile_and_covered(truth: f64, f: impl Fn(f64) -> f64 + Copy) -> (f64, f64) {
-    let (mut fragile, mut covered) = (0, 0);
-    for seed in 0..200u64 {
-        let mut estimator = UniformInterval::new(0.0f64, 1.0, f).unwrap();
-        let report = replicated_with_diagnostics(
-            &mut estimator,
-            |r| {
-                Sequence::strict(Sobol::new(
-                    SobolScramble::Owen,
-                    mc_qmc::replicate_seed(seed, r),
-                ))
-            },
-            8,
-            512,
-            NonFinitePolicy::Reject,
-        )
-        .unwrap();
-        fragile += u32::from(report.is_fragile());
-        covered += u32::from(
-            report
-                .estimate
-                .confidence_interval(0.95)
-                .unwrap()
-                .contains(truth),
-        );
-    }
-    (f64::from(fragile) / 200.0, f64::from(covered) / 200.0)
+    let reports = reports(512, f);
+    let covers = |report: &ReplicatedEstimate| {
+        report
+            .estimate
+            .confidence_interval(0.95)
+            .unwrap()
+            .contains(truth)
+    };
+    (
+        fraction(&reports, ReplicatedEstimate::is_fragile),
+        fraction(&reports, covers),
+    )
 }
 
 #[test]
@@ -168,34 +182,20 @@ fn the_diagnostic_flags_heavy_tails_and_not_smooth_integrands() {
     // record the coverage): this test pins the diagnosis, not a fix.
     assert!(smooth_covered >= 0.9);
     assert!(edge_covered <= 0.9 && call_covered <= 0.93);
-    let _ = f64::ZERO;
 }
 
 /// The fraction of 200 seeds (8 replicates of `points` Owen-scrambled Sobol points) whose term
 /// variances disagree ([`ReplicatedEstimate::has_unstable_variance`]), and whose interval is
 /// flagged fragile.
 fn unstable(points: u64, f: impl Fn(f64) -> f64 + Copy) -> (f64, f64) {
-    let (mut unstable, mut fragile) = (0, 0);
-    for seed in 0..200u64 {
-        let mut estimator = UniformInterval::new(0.0f64, 1.0, f).unwrap();
-        let report = replicated_with_diagnostics(
-            &mut estimator,
-            |r| {
-                Sequence::strict(Sobol::new(
-                    SobolScramble::Owen,
-                    mc_qmc::replicate_seed(seed, r),
-                ))
-            },
-            8,
-            points,
-            NonFinitePolicy::Reject,
-        )
-        .unwrap();
-        unstable += u32::from(report.has_unstable_variance());
-        fragile += u32::from(report.is_fragile());
+    let reports = reports(points, f);
+    for report in &reports {
         assert_eq!(report.is_trustworthy(), !report.is_fragile());
     }
-    (f64::from(unstable) / 200.0, f64::from(fragile) / 200.0)
+    (
+        fraction(&reports, ReplicatedEstimate::has_unstable_variance),
+        fraction(&reports, ReplicatedEstimate::is_fragile),
+    )
 }
 
 #[test]
