@@ -98,64 +98,43 @@ pub(super) fn lobes<F: Float>(report: &mut Report) {
                 let (ax, ay) = (F::from_f64(ax), F::from_f64(ay));
                 let name = format!("α ({ax:e}, {ay:e}), {label}");
                 let visible = move |m: F::Vec3| m.z() >= F::ZERO && m.dot(wo) >= F::ZERO;
+                // The two families differ only in their type: the same rows for each.
+                macro_rules! normals_and_reflection {
+                    ($distribution:ident) => {{
+                        family.try_one(
+                            &format!("{name}: normals"),
+                            || $distribution::<F>::new(ax, ay).and_then(|d| d.visible_normals(wo)),
+                            |s| {
+                                direction_fault(
+                                    s,
+                                    &axis,
+                                    visible,
+                                    never,
+                                    PdfAgreement::Measured,
+                                    &mut worst,
+                                )
+                            },
+                        );
+                        family.try_one(
+                            &format!("{name}: reflection"),
+                            || $distribution::<F>::new(ax, ay).and_then(|d| d.reflection(wo)),
+                            |s| {
+                                direction_fault(
+                                    s,
+                                    &axis,
+                                    sphere,
+                                    never,
+                                    PdfAgreement::Measured,
+                                    &mut worst,
+                                )
+                            },
+                        );
+                    }};
+                }
                 if distribution == "GGX" {
-                    family.try_one(
-                        &format!("{name}: normals"),
-                        || Ggx::<F>::new(ax, ay).and_then(|d| d.visible_normals(wo)),
-                        |s| {
-                            direction_fault(
-                                s,
-                                &axis,
-                                visible,
-                                never,
-                                PdfAgreement::Measured,
-                                &mut worst,
-                            )
-                        },
-                    );
-                    family.try_one(
-                        &format!("{name}: reflection"),
-                        || Ggx::<F>::new(ax, ay).and_then(|d| d.reflection(wo)),
-                        |s| {
-                            direction_fault(
-                                s,
-                                &axis,
-                                sphere,
-                                never,
-                                PdfAgreement::Measured,
-                                &mut worst,
-                            )
-                        },
-                    );
+                    normals_and_reflection!(Ggx);
                 } else {
-                    family.try_one(
-                        &format!("{name}: normals"),
-                        || Beckmann::<F>::new(ax, ay).and_then(|d| d.visible_normals(wo)),
-                        |s| {
-                            direction_fault(
-                                s,
-                                &axis,
-                                visible,
-                                never,
-                                PdfAgreement::Measured,
-                                &mut worst,
-                            )
-                        },
-                    );
-                    family.try_one(
-                        &format!("{name}: reflection"),
-                        || Beckmann::<F>::new(ax, ay).and_then(|d| d.reflection(wo)),
-                        |s| {
-                            direction_fault(
-                                s,
-                                &axis,
-                                sphere,
-                                never,
-                                PdfAgreement::Measured,
-                                &mut worst,
-                            )
-                        },
-                    );
+                    normals_and_reflection!(Beckmann);
                 }
             }
         }
