@@ -120,6 +120,29 @@ pub enum EstimateError {
         /// Their sum.
         sum: f64,
     },
+    /// An interval over replicate means was asked of fewer than `minimum` of them.
+    /// Valid: at least `minimum` (2 for a bootstrap-t interval).
+    TooFewReplicates {
+        /// The number of replicate means given.
+        replicates: usize,
+        /// The fewest that will do.
+        minimum: usize,
+    },
+    /// Too few bootstrap resamples for the level: the (1 − level)/2 tail would hold no
+    /// resample. Valid: resamples ≥ `minimum` = ⌈2/(1 − level)⌉ − 1 (39 at 95%).
+    TooFewResamples {
+        /// The resamples asked for.
+        resamples: usize,
+        /// The fewest that will do at this level.
+        minimum: usize,
+    },
+    /// Replicate mean `index` is NaN or infinite. Valid: every mean finite.
+    NonFiniteReplicateMean {
+        /// Which replicate.
+        index: usize,
+        /// Its mean.
+        mean: f64,
+    },
 }
 
 impl fmt::Display for EstimateError {
@@ -195,6 +218,23 @@ impl fmt::Display for EstimateError {
                 f,
                 "selection probabilities sum to {sum}; they must sum to 1 (within 1e-5)"
             ),
+            Self::TooFewReplicates {
+                replicates,
+                minimum,
+            } => write!(
+                f,
+                "{replicates} replicate means: the interval needs at least {minimum}"
+            ),
+            Self::TooFewResamples { resamples, minimum } => write!(
+                f,
+                "{resamples} bootstrap resamples: this level needs at least {minimum}"
+            ),
+            Self::NonFiniteReplicateMean { index, mean } => {
+                write!(
+                    f,
+                    "replicate mean {index} is {mean}: every mean must be finite"
+                )
+            }
         }
     }
 }

@@ -12,6 +12,7 @@
 //! | [`SphereLight`], [`DiskLight`], [`RectangleLight`], [`TriangleLight`], `EnvironmentLight` | lights: sample, pdf (solid angle), radiance, invert |
 //! | [`StratifiedInterval`], [`Antithetic`], [`ControlVariate`] | variance reduction |
 //! | [`replicated`] | randomized QMC: R scrambles, a t-interval over replicates |
+//! | `replicated_with_means`, `bootstrap_t_interval` | RQMC on heavy tails: the bootstrap-t interval over ≥ 64 replicates |
 //! | [`run_until`], `run_replicated_until` | adaptive stopping on a half-width target |
 //! | `parallel` (feature) | rayon, bit-identical for any thread count |
 //!
@@ -52,6 +53,8 @@ extern crate std;
 
 mod accumulator;
 mod adaptive;
+#[cfg(feature = "alloc")]
+mod bootstrap;
 mod error;
 mod estimate;
 mod estimator;
@@ -70,6 +73,8 @@ pub use accumulator::{Accumulator, CovarianceAccumulator, NonFinitePolicy};
 #[cfg(feature = "alloc")]
 pub use adaptive::run_replicated_until;
 pub use adaptive::{AdaptiveEstimate, StoppingRule, run_until};
+#[cfg(feature = "alloc")]
+pub use bootstrap::{BOOTSTRAP_RESAMPLES, bootstrap_t_interval};
 pub use error::EstimateError;
 pub use estimate::{ConfidenceInterval, Estimate};
 pub use estimator::{Estimator, ImportanceSampled, UniformBox, UniformInterval};
@@ -82,6 +87,8 @@ pub use lights::EnvironmentLight;
 pub use lights::{
     DiskLight, Light, LightSample, PolygonSampling, RectangleLight, SphereLight, TriangleLight,
 };
+#[cfg(feature = "alloc")]
+pub use replicated::{ReplicateMeans, replicated_with_means};
 pub use replicated::{
     ReplicatedEstimate, replicated, replicated_with, replicated_with_diagnostics,
 };

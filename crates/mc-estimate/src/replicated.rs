@@ -1,7 +1,12 @@
 //! Randomized QMC: R independent randomizations, a t-interval over the replicates.
 
+#[cfg(feature = "alloc")]
+use alloc::vec::Vec;
+
 use mc_core::{Float, UniformSource};
 
+#[cfg(feature = "alloc")]
+use crate::ConfidenceInterval;
 use crate::{Accumulator, Estimate, EstimateError, Estimator, NonFinitePolicy};
 
 /// Runs `estimator` on `replicates` independent randomizations of a point set
@@ -163,10 +168,100 @@ impl ReplicatedEstimate {
 /// ```
 pub fn replicated_with_diagnostics<F, E, S, M>(
     estimator: &mut E,
+    make_source: M,
+    replicates: u64,
+    samples_per_replicate: u64,
+    policy: NonFinitePolicy,
+) -> Result<ReplicatedEstimate, EstimateError>
+where
+    F: Float,
+    E: Estimator<F>,
+    S: UniformSource<F>,
+    M: FnMut(u64) -> S,
+{
+    replicate_loop(
+        estimator,
+        make_source,
+        replicates,
+        samples_per_replicate,
+        policy,
+        |_| {},
+    )
+}
+
+/// A replicated run's report with its replicate means kept, for intervals that need them
+/// ([`ReplicateMeans::bootstrap_t_interval`]).
+#[cfg(feature = "alloc")]
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct ReplicateMeans {
+    /// The report: the same as [`replicated_with_diagnostics`] gives.
+    pub report: ReplicatedEstimate,
+    /// Replicate r's mean under the policy, in replicate order (empty for zero replicates or
+    /// zero points).
+    pub means: Vec<f64>,
+}
+
+#[cfg(feature = "alloc")]
+impl ReplicateMeans {
+    /// The bootstrap-t interval at `level` over the replicate means, from
+    /// [`crate::BOOTSTRAP_RESAMPLES`] resamples ([`crate::bootstrap_t_interval`]): the interval
+    /// for heavy tails, calibrated where the t-interval is fragile once there are 64 or more
+    /// replicates.
+    pub fn bootstrap_t_interval(&self, level: f64) -> Result<ConfidenceInterval, EstimateError> {
+        crate::bootstrap_t_interval(&self.means, level, crate::BOOTSTRAP_RESAMPLES)
+    }
+}
+
+/// [`replicated_with_diagnostics`], keeping the replicate means ([`ReplicateMeans`]) for the
+/// bootstrap-t interval. The report is the same, bit for bit.
+///
+/// ```
+/// use mc_estimate::{replicated_with_means, NonFinitePolicy, UniformInterval};
+/// use mc_qmc::{replicate_seed, Sequence, Sobol, SobolScramble};
+/// // ∫₀¹ x^(−1/4) dx = 4/3, unbounded at 0: 128 replicates of 128 points, bootstrap-t.
+/// let mut estimator = UniformInterval::new(0.0f64, 1.0, |x: f64| 1.0 / x.sqrt().sqrt()).unwrap();
+/// let scramble = |r| Sequence::strict(Sobol::new(SobolScramble::Owen, replicate_seed(7, r)));
+/// let run = replicated_with_means(&mut estimator, scramble, 128, 128, NonFinitePolicy::Reject)
+///     .unwrap();
+/// let interval = run.bootstrap_t_interval(0.95).unwrap();
+/// assert_eq!(run.means.len(), 128);
+/// assert!(interval.upper - run.report.estimate.value > run.report.estimate.value - interval.lower);
+/// ```
+#[cfg(feature = "alloc")]
+pub fn replicated_with_means<F, E, S, M>(
+    estimator: &mut E,
+    make_source: M,
+    replicates: u64,
+    samples_per_replicate: u64,
+    policy: NonFinitePolicy,
+) -> Result<ReplicateMeans, EstimateError>
+where
+    F: Float,
+    E: Estimator<F>,
+    S: UniformSource<F>,
+    M: FnMut(u64) -> S,
+{
+    let mut means = Vec::new();
+    let report = replicate_loop(
+        estimator,
+        make_source,
+        replicates,
+        samples_per_replicate,
+        policy,
+        |mean| means.push(mean),
+    )?;
+    Ok(ReplicateMeans { report, means })
+}
+
+/// The loop of [`replicated_with_diagnostics`], handing each replicate's mean to `keep`.
+fn replicate_loop<F, E, S, M>(
+    estimator: &mut E,
     mut make_source: M,
     replicates: u64,
     samples_per_replicate: u64,
     policy: NonFinitePolicy,
+    mut keep: impl FnMut(f64),
 ) -> Result<ReplicatedEstimate, EstimateError>
 where
     F: Float,
@@ -203,6 +298,7 @@ where
         };
         let value = inside.to_estimate_with(policy).value;
         replicate_means.push(value);
+        keep(value);
         if value.is_finite() {
             let previous = count;
             count += 1.0;

@@ -219,3 +219,186 @@ fn infinite_variance_is_flagged_and_smooth_integrands_are_not() {
         assert_eq!(peak, 0.0);
     }
 }
+
+/// Right-skewed replicate means: 15 near 1 and one far out.
+const SKEWED: [f64; 16] = [
+    1.0, 1.02, 0.97, 1.01, 0.99, 1.03, 0.98, 1.0, 1.04, 0.96, 1.01, 0.99, 1.0, 1.02, 0.98, 1.9,
+];
+
+#[test]
+fn bootstrap_t_errors_carry_the_values() {
+    assert_eq!(
+        bootstrap_t_interval(&SKEWED, 1.0, BOOTSTRAP_RESAMPLES),
+        Err(EstimateError::InvalidConfidenceLevel { level: 1.0 })
+    );
+    assert!(matches!(
+        bootstrap_t_interval(&SKEWED, f64::NAN, BOOTSTRAP_RESAMPLES),
+        Err(EstimateError::InvalidConfidenceLevel { level }) if level.is_nan()
+    ));
+    assert_eq!(
+        bootstrap_t_interval(&[1.0], 0.95, BOOTSTRAP_RESAMPLES),
+        Err(EstimateError::TooFewReplicates {
+            replicates: 1,
+            minimum: 2
+        })
+    );
+    // At 95%, (B + 1)·0.025 ≥ 1 needs B ≥ 39.
+    let too_few = bootstrap_t_interval(&SKEWED, 0.95, 38).unwrap_err();
+    assert_eq!(
+        too_few,
+        EstimateError::TooFewResamples {
+            resamples: 38,
+            minimum: 39
+        }
+    );
+    assert_eq!(
+        too_few.to_string(),
+        "38 bootstrap resamples: this level needs at least 39"
+    );
+    assert!(bootstrap_t_interval(&SKEWED, 0.95, 39).is_ok());
+    assert!(matches!(
+        bootstrap_t_interval(&[1.0, 2.0, f64::NAN], 0.95, BOOTSTRAP_RESAMPLES),
+        Err(EstimateError::NonFiniteReplicateMean { index: 2, mean }) if mean.is_nan()
+    ));
+    assert_eq!(
+        bootstrap_t_interval(&[1.0, f64::INFINITY], 0.95, BOOTSTRAP_RESAMPLES),
+        Err(EstimateError::NonFiniteReplicateMean {
+            index: 1,
+            mean: f64::INFINITY
+        })
+    );
+}
+
+#[test]
+fn bootstrap_t_is_a_pure_function_that_follows_the_means() {
+    let interval = bootstrap_t_interval(&SKEWED, 0.95, BOOTSTRAP_RESAMPLES).unwrap();
+    assert_eq!(
+        interval,
+        bootstrap_t_interval(&SKEWED, 0.95, BOOTSTRAP_RESAMPLES).unwrap()
+    );
+    // Doubling and negating the means are exact in floating point, and so is the interval's
+    // answer to them: doubled, and mirrored.
+    let doubled: Vec<f64> = SKEWED.iter().map(|y| 2.0 * y).collect();
+    let twice = bootstrap_t_interval(&doubled, 0.95, BOOTSTRAP_RESAMPLES).unwrap();
+    assert_eq!(
+        (twice.lower, twice.upper),
+        (2.0 * interval.lower, 2.0 * interval.upper)
+    );
+    let negated: Vec<f64> = SKEWED.iter().map(|y| -y).collect();
+    let mirrored = bootstrap_t_interval(&negated, 0.95, BOOTSTRAP_RESAMPLES).unwrap();
+    assert_eq!(
+        (mirrored.lower, mirrored.upper),
+        (-interval.upper, -interval.lower)
+    );
+    // Shifted by 1000: the same interval moved, up to the shift's rounding.
+    let shifted: Vec<f64> = SKEWED.iter().map(|y| y + 1000.0).collect();
+    let moved = bootstrap_t_interval(&shifted, 0.95, BOOTSTRAP_RESAMPLES).unwrap();
+    assert!((moved.lower - 1000.0 - interval.lower).abs() <= 1e-10);
+    assert!((moved.upper - 1000.0 - interval.upper).abs() <= 1e-10);
+    // The one far mean pulls the interval up: it reaches further above the mean than below,
+    // where the t-interval is symmetric.
+    let mean = SKEWED.iter().sum::<f64>() / 16.0;
+    assert!(interval.contains(mean));
+    assert!(
+        interval.upper - mean > 1.5 * (mean - interval.lower),
+        "{interval:?}"
+    );
+    // Equal means: the interval is the point; two means: no spread to studentize by.
+    let point = bootstrap_t_interval(&[0.5; 8], 0.95, BOOTSTRAP_RESAMPLES).unwrap();
+    assert_eq!((point.lower, point.upper), (0.5, 0.5));
+    let two = bootstrap_t_interval(&[0.0, 1.0], 0.95, BOOTSTRAP_RESAMPLES).unwrap();
+    assert_eq!((two.lower, two.upper), (f64::NEG_INFINITY, f64::INFINITY));
+}
+
+#[test]
+fn bootstrap_t_is_the_t_interval_on_normal_means() {
+    // 64 means at the normal quantiles Φ⁻¹((i + ½)/64): symmetric, no tail. The bootstrap-t
+    // interval is then close to the t-interval on both sides: within 15%, the Monte Carlo
+    // error of the 25th of 999 resampled t* (about ±4%) with room (measured: +7% and +11%).
+    let means: Vec<f64> = (0..64)
+        .map(|i| StandardNormal.sample((i as f64 + 0.5) / 64.0))
+        .collect();
+    let mut estimate = Accumulator::new();
+    for &y in &means {
+        estimate.push(y);
+    }
+    let t = estimate.to_estimate().confidence_interval(0.95).unwrap();
+    let bootstrap = bootstrap_t_interval(&means, 0.95, BOOTSTRAP_RESAMPLES).unwrap();
+    let mean = estimate.to_estimate().value;
+    for (b, t) in [
+        (bootstrap.upper - mean, t.upper - mean),
+        (mean - bootstrap.lower, mean - t.lower),
+    ] {
+        assert!((b / t - 1.0).abs() <= 0.15, "{bootstrap:?}: {b} vs {t}");
+    }
+}
+
+#[test]
+fn replicated_with_means_keeps_the_means_of_the_same_report() {
+    let mut estimator = UniformInterval::new(0.0f64, 1.0, |x: f64| 1.0 / x.sqrt().sqrt()).unwrap();
+    let scramble = |r| {
+        Sequence::strict(Sobol::new(
+            SobolScramble::Owen,
+            mc_qmc::replicate_seed(5, r),
+        ))
+    };
+    let run =
+        replicated_with_means(&mut estimator, scramble, 12, 64, NonFinitePolicy::Reject).unwrap();
+    let report =
+        replicated_with_diagnostics(&mut estimator, scramble, 12, 64, NonFinitePolicy::Reject)
+            .unwrap();
+    assert_eq!(run.report, report);
+    assert_eq!(run.means.len(), 12);
+    for (r, &mean) in run.means.iter().enumerate() {
+        let one = replicated(&mut estimator, |_| scramble(r as u64), 1, 64).unwrap();
+        assert_eq!(mean, one.value);
+    }
+    let empty =
+        replicated_with_means(&mut estimator, scramble, 0, 64, NonFinitePolicy::Reject).unwrap();
+    assert!(empty.means.is_empty());
+    assert_eq!(
+        empty.bootstrap_t_interval(0.95),
+        Err(EstimateError::TooFewReplicates {
+            replicates: 0,
+            minimum: 2
+        })
+    );
+}
+
+/// The fraction of 200 seeds whose interval over 128 replicates of 128 Owen-scrambled Sobol
+/// points of x^(−1/4) covers 4/3, for the bootstrap-t and the t-interval, and the fraction
+/// that misses below the truth (the side of the tail).
+#[test]
+fn bootstrap_t_over_many_replicates_covers_a_quarter_root_singularity() {
+    let truth = 4.0 / 3.0;
+    let (mut covered, mut below) = (0u32, 0u32);
+    let seeds = 200u64;
+    for seed in 0..seeds {
+        let mut estimator =
+            UniformInterval::new(0.0f64, 1.0, |x: f64| 1.0 / x.sqrt().sqrt()).unwrap();
+        let run = replicated_with_means(
+            &mut estimator,
+            |r| {
+                Sequence::strict(Sobol::new(
+                    SobolScramble::Owen,
+                    mc_qmc::replicate_seed(1000 + seed, r),
+                ))
+            },
+            128,
+            128,
+            NonFinitePolicy::Reject,
+        )
+        .unwrap();
+        let interval = run.bootstrap_t_interval(0.95).unwrap();
+        covered += u32::from(interval.contains(truth));
+        below += u32::from(interval.upper < truth);
+    }
+    let coverage = f64::from(covered) / seeds as f64;
+    println!("bootstrap-t, 128 × 128, x^(-1/4): coverage {coverage}, {below} below");
+    // Measured 0.933–0.945 over three sets of 1000 seeds (8 × 512 t-intervals: 0.85): over 200,
+    // below 0.885 has probability < 10⁻³ (binomial, σ = 0.017). The misses fall mostly below
+    // the truth, on the tail's side: 4% of runs (39–45 of 1000); more than 18 of 200 has
+    // probability < 10⁻³.
+    assert!(coverage >= 0.885, "{coverage}");
+    assert!(below <= 18, "{below}");
+}

@@ -1,0 +1,150 @@
+//! The bootstrap-t interval over replicate means: the interval for heavy-tailed RQMC.
+//!
+//! With R replicate means Y₁ … Y_R, mean Ȳ and standard error s/√R, resample the Yᵣ with
+//! replacement B times and take T*_b = (Ȳ*_b − Ȳ)/(s*_b/√R). The interval is
+//! [Ȳ − T*₍B+1−k₎ · s/√R, Ȳ − T*₍k₎ · s/√R] with k = ⌊(B + 1)(1 − level)/2⌋ (Efron and
+//! Tibshirani 1993, §12.5): the quantiles of T* replace the Student-t's ±t, so a right-skewed
+//! set of replicates gets an interval that reaches further up than down.
+//!
+//! **When to use it.** Owen-scrambled replicates of an integrand unbounded at the edge of the
+//! cube are right-skewed: each replicate's mean is dominated by its one point in the extreme
+//! cell. The symmetric t-interval then misses above the truth far more often than 2.5% of the
+//! time. Measured over 1000 seeds (Owen-scrambled Sobol, 95% level):
+//!
+//! | integrand | 8 × 512, t | 8 × 512, bootstrap-t | 128 × 128, t | 128 × 128, bootstrap-t |
+//! |---|---|---|---|---|
+//! | x^(−1/4) | 0.85 | 0.90 | 0.92 | 0.945 |
+//! | (e^Z − 1)⁺, Z = Φ⁻¹(u) | 0.88 | 0.92 | 0.93 | 0.943 |
+//! | eˣ (smooth) | 0.947 | 0.948, 12% wider | 0.942 | 0.942, 0.3% wider |
+//!
+//! No interval over 8 replicates reaches 0.93 on the heavy tails: 8 draws of a Pareto-like
+//! replicate mean do not show its tail, and no method can put in what the data do not hold
+//! (for a mean, no nonparametric interval is valid over all finite-variance laws; Bahadur and
+//! Savage 1956). With 64 or more replicates the bootstrap-t interval is calibrated on them, and
+//! on smooth integrands it is within 1% of the t-interval's width. So: when
+//! [`crate::ReplicatedEstimate::is_fragile`] says the t-interval cannot be relied on, take 64
+//! or more replicates (fewer points each, if the budget is fixed) and this interval.
+//!
+//! An integrand of infinite variance (x^(−1/2) at the cube's edge) has no calibrated interval
+//! at any number of replicates (0.905 at 128 × 128 with the bootstrap-t);
+//! [`crate::ReplicatedEstimate::has_unstable_variance`] flags it. Change variables instead
+//! (x = u² turns ∫₀¹ x^(−1/2) dx into ∫₀¹ 2 du).
+
+use alloc::vec::Vec;
+
+use mc_rng::Pcg32;
+
+use crate::{ConfidenceInterval, EstimateError};
+
+/// The number of bootstrap resamples [`bootstrap_t_interval`] is usually called with: B = 999,
+/// so that (B + 1)·0.025 is a whole number and the 95% quantiles are order statistics.
+pub const BOOTSTRAP_RESAMPLES: usize = 999;
+
+/// The bootstrap-t interval at `level` over `replicate_means` (see the [module](self) docs),
+/// from `resamples` resamples.
+///
+/// The resamples come from one fixed PCG32 stream, so the interval is a pure function of its
+/// arguments: the same means give the same interval on every platform, and adding a constant
+/// to every mean moves the interval by it, up to rounding. Equal means give the interval
+/// [Ȳ, Ȳ]; two means give (−∞, +∞), since their resamples have no spread to studentize by.
+///
+/// Errors: a level outside (0, 1) ([`EstimateError::InvalidConfidenceLevel`]); fewer than 2
+/// means ([`EstimateError::TooFewReplicates`]); fewer resamples than the level's tails need
+/// ([`EstimateError::TooFewResamples`]); a NaN or infinite mean
+/// ([`EstimateError::NonFiniteReplicateMean`]).
+///
+/// ```
+/// use mc_estimate::{bootstrap_t_interval, BOOTSTRAP_RESAMPLES};
+/// // Right-skewed replicate means: the interval reaches further above the mean than below.
+/// let means = [1.0, 1.1, 0.9, 1.05, 0.95, 1.0, 2.5, 1.02, 0.98, 1.01];
+/// let mean = means.iter().sum::<f64>() / 10.0;
+/// let interval = bootstrap_t_interval(&means, 0.95, BOOTSTRAP_RESAMPLES).unwrap();
+/// assert!(interval.upper - mean > mean - interval.lower);
+/// assert!(interval.contains(mean));
+/// ```
+pub fn bootstrap_t_interval(
+    replicate_means: &[f64],
+    level: f64,
+    resamples: usize,
+) -> Result<ConfidenceInterval, EstimateError> {
+    if !(level > 0.0 && level < 1.0) {
+        return Err(EstimateError::InvalidConfidenceLevel { level });
+    }
+    let count = replicate_means.len();
+    if count < 2 {
+        return Err(EstimateError::TooFewReplicates {
+            replicates: count,
+            minimum: 2,
+        });
+    }
+    if let Some((index, &mean)) = replicate_means
+        .iter()
+        .enumerate()
+        .find(|(_, mean)| !mean.is_finite())
+    {
+        return Err(EstimateError::NonFiniteReplicateMean { index, mean });
+    }
+    // k = ⌊(B + 1)(1 − level)/2⌋ resamples in each tail; k ≥ 1 ⇔ B ≥ ⌈2/(1 − level)⌉ − 1. The
+    // 10⁻⁹ keeps 1 − 0.95 = 0.0500…04 from costing a whole resample.
+    let tail = |b: usize| libm::floor((b as f64 + 1.0) * (1.0 - level) / 2.0 + 1e-9);
+    if tail(resamples) < 1.0 {
+        let minimum = libm::ceil(2.0 / (1.0 - level) - 1e-9) as usize - 1;
+        return Err(EstimateError::TooFewResamples { resamples, minimum });
+    }
+    let k = tail(resamples) as usize;
+
+    let r = count as f64;
+    let mean = replicate_means.iter().sum::<f64>() / r;
+    // Deviations from the mean, so that the resamples' sums do not cancel.
+    let deviations: Vec<f64> = replicate_means.iter().map(|y| y - mean).collect();
+    let standard_error = libm::sqrt(sum_of_squares(&deviations) / (r - 1.0) / r);
+    if standard_error == 0.0 {
+        return Ok(ConfidenceInterval {
+            lower: mean,
+            upper: mean,
+            level,
+        });
+    }
+
+    let mut rng = Pcg32::new(0x6f77_656e_2d62_6f6f, 0x7473_7472_6170_2d74);
+    let mut t_star = Vec::with_capacity(resamples);
+    for _ in 0..resamples {
+        let (mut sum, mut squares) = (0.0f64, 0.0f64);
+        for _ in 0..count {
+            // ⌊U·R⌋ for a 64-bit U: a bias below R/2⁶⁴.
+            let index = ((u128::from(rng.next_u64()) * count as u128) >> 64) as usize;
+            let d = deviations[index];
+            sum += d;
+            squares += d * d;
+        }
+        let shift = sum / r; // Ȳ* − Ȳ
+        let variance = ((squares - sum * shift) / (r - 1.0)).max(0.0);
+        let resample_error = libm::sqrt(variance / r);
+        t_star.push(if resample_error > 0.0 {
+            shift / resample_error
+        } else if shift == 0.0 {
+            0.0
+        } else {
+            // One value drawn R times: no spread to studentize by.
+            if shift > 0.0 {
+                f64::INFINITY
+            } else {
+                f64::NEG_INFINITY
+            }
+        });
+    }
+    t_star.sort_unstable_by(f64::total_cmp);
+    Ok(ConfidenceInterval {
+        lower: mean - t_star[resamples - k] * standard_error,
+        upper: mean - t_star[k - 1] * standard_error,
+        level,
+    })
+}
+
+/// Σ dᵢ² − (Σ dᵢ)²/n, the sum of squared deviations (the dᵢ are already centred, so the
+/// correction only removes the mean's rounding).
+fn sum_of_squares(deviations: &[f64]) -> f64 {
+    let n = deviations.len() as f64;
+    let sum = deviations.iter().sum::<f64>();
+    (deviations.iter().map(|d| d * d).sum::<f64>() - sum * sum / n).max(0.0)
+}
