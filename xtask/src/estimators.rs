@@ -16,10 +16,11 @@
 
 use mc_core::{Float, Vector3};
 use mc_estimate::{
-    Antithetic, ControlVariate, DirectLighting, EnvironmentLight, Estimate, Estimator,
-    ImportanceSampled, Light, LightingStrategy, MisHeuristic, NonFinitePolicy, PolygonSampling,
-    RectangleLight, SphereLight, StoppingRule, StratifiedInterval, TriangleLight, UniformBox,
-    UniformInterval, replicated, replicated_with_diagnostics, run_replicated_until, run_until,
+    Antithetic, ConfidenceInterval, ControlVariate, DirectLighting, EnvironmentLight, Estimate,
+    Estimator, ImportanceSampled, Light, LightingStrategy, MisHeuristic, NonFinitePolicy,
+    PolygonSampling, RectangleLight, SphereLight, StoppingRule, StratifiedInterval, TriangleLight,
+    UniformBox, UniformInterval, replicated, replicated_with_diagnostics, replicated_with_means,
+    run_replicated_until, run_until,
 };
 use mc_hemisphere::LatLong;
 use mc_inversion::{Exponential, StandardNormal};
@@ -141,6 +142,76 @@ fn calibrate<F: Float>(
             seeds as usize,
             z,
             2.0 * upper_tail(z.abs()),
+        ));
+    }
+    rows
+}
+
+/// The rows of a configuration whose interval is not value ± t·σ̂ (the bootstrap-t), from
+/// `seeds` runs of `run(seed)`, each giving (value, the interval, the t-interval of the same
+/// replicates):
+/// - **coverage**, as in [`calibrate`];
+/// - **z-score**, as in [`calibrate`];
+/// - with `max_width_ratio`: **width / t-interval's**, the mean over runs of the interval's
+///   width over the t-interval's. H₀: mean ratio ≤ the bound; one-sided normal from the
+///   ratios' spread.
+fn calibrate_interval<F: Float>(
+    name: &str,
+    params: &str,
+    truth: f64,
+    seeds: u64,
+    base_seed: u64,
+    max_width_ratio: Option<f64>,
+    mut run: impl FnMut(u64) -> (f64, ConfidenceInterval, ConfidenceInterval),
+) -> Vec<Row> {
+    let (mut covered, mut sum, mut sum_squares) = (0u64, 0.0, 0.0);
+    let (mut ratio_sum, mut ratio_squares) = (0.0, 0.0);
+    for seed in 0..seeds {
+        let (value, interval, t_interval) =
+            run(base_seed.wrapping_mul(1_000_003).wrapping_add(seed));
+        covered += u64::from(interval.contains(truth));
+        sum += value;
+        sum_squares += value * value;
+        let ratio = interval.half_width() / t_interval.half_width();
+        ratio_sum += ratio;
+        ratio_squares += ratio * ratio;
+    }
+    let s = seeds as f64;
+    let coverage = covered as f64 / s;
+    let mean = sum / s;
+    let spread = ((sum_squares - s * mean * mean).max(0.0) / (s - 1.0)).sqrt();
+    let z = (mean - truth) / (spread / s.sqrt());
+    let mut rows = vec![
+        row(
+            name,
+            params,
+            F::NAME,
+            "95% interval coverage ∈ [0.93, 0.97]".into(),
+            seeds as usize,
+            coverage,
+            band_p_value(coverage, 0.93, 0.97, (0.95 * 0.05 / s).sqrt()),
+        ),
+        row(
+            name,
+            params,
+            F::NAME,
+            "unbiasedness z-score".into(),
+            seeds as usize,
+            z,
+            2.0 * upper_tail(z.abs()),
+        ),
+    ];
+    if let Some(bound) = max_width_ratio {
+        let ratio = ratio_sum / s;
+        let ratio_spread = ((ratio_squares - s * ratio * ratio).max(0.0) / (s - 1.0)).sqrt();
+        rows.push(row(
+            name,
+            params,
+            F::NAME,
+            format!("width / t-interval's ≤ {bound}"),
+            seeds as usize,
+            ratio,
+            band_p_value(ratio, 0.0, bound, ratio_spread / s.sqrt()),
         ));
     }
     rows
@@ -573,29 +644,30 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
             },
         ));
     }
-    // The RQMC t-interval on heavy tails: known under-coverage (issue 16). The replicate means
-    // are right-skewed, each replicate's mean dominated by its one point in the extreme cell, and
-    // no interval over 8 replicates studied reaches [0.93, 0.97] without widening smooth
-    // integrands' intervals far beyond 10% (bootstrap-t: 0.91–0.92 at +14% on eˣ; 32 replicates
-    // of a quarter of the points: 0.91 at 3.5× the width). Kept as must-be-rejected rows, so the
-    // suite shows the coverage and notices a fix. The call payoff takes its uniforms in the open
-    // interval (OpenInterval), as an integrand composed with Φ⁻¹ should.
+    // The RQMC t-interval over 8 replicates on heavy tails: known under-coverage. The replicate
+    // means are right-skewed, each dominated by its one point in the extreme cell, and 8 of them
+    // do not show the tail: no interval over 8 replicates reaches [0.93, 0.97] (bootstrap-t:
+    // 0.90–0.92, and 12% wider on eˣ). Kept as must-be-rejected rows, beside the configuration
+    // that is calibrated (128 replicates, bootstrap-t, below). x^(−1/2) has infinite variance:
+    // no interval is calibrated at any number of replicates, and `rqmc-unstable-variance` shows
+    // it flagged. The call payoff takes its uniforms in the open interval (OpenInterval), as an
+    // integrand composed with Φ⁻¹ should.
     for (name, params, truth, integrand) in [
         (
             "rqmc-edge-singularity",
-            "∫₀¹ x^(−1/2), 8 scrambles × 512 (infinite variance: known under-coverage)",
+            "∫₀¹ x^(−1/2), 8 scrambles × 512, t (infinite variance: known under-coverage)",
             2.0,
             0u8,
         ),
         (
             "rqmc-quarter-root-singularity",
-            "∫₀¹ x^(−1/4), 8 scrambles × 512 (known under-coverage)",
+            "∫₀¹ x^(−1/4), 8 scrambles × 512, t (known under-coverage)",
             4.0 / 3.0,
             1,
         ),
         (
             "rqmc-call-payoff",
-            "(e^Z − 1)⁺, Z = Φ⁻¹(u), u open, 8 scrambles × 512 (known under-coverage)",
+            "(e^Z − 1)⁺, Z = Φ⁻¹(u), u open, 8 scrambles × 512, t (known under-coverage)",
             call_truth,
             2,
         ),
@@ -629,6 +701,77 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
             coverage.truncate(1);
             coverage[0].mutant = true;
             rows.extend(coverage);
+        }
+    }
+    // The fix for finite-variance heavy tails: 128 replicates of 128 points and the bootstrap-t
+    // interval, whose quantiles of the resampled t* reach into the tail the replicates show.
+    // On a smooth integrand it costs at most 10% of the t-interval's width (measured 0.3%).
+    for (name, params, truth, integrand, width_bound) in [
+        (
+            "rqmc-bootstrap-quarter-root",
+            "∫₀¹ x^(−1/4), 128 scrambles × 128, bootstrap-t",
+            4.0 / 3.0,
+            1u8,
+            None,
+        ),
+        (
+            "rqmc-bootstrap-call-payoff",
+            "(e^Z − 1)⁺, Z = Φ⁻¹(u), u open, 128 scrambles × 128, bootstrap-t",
+            call_truth,
+            2,
+            None,
+        ),
+        (
+            "rqmc-bootstrap-smooth",
+            "∫₀¹ eˣ, 128 scrambles × 128, bootstrap-t",
+            e - 1.0,
+            3,
+            Some(1.10),
+        ),
+    ] {
+        if keep(name) {
+            let base = stream(name);
+            let f = move |x: F| match integrand {
+                1 => F::ONE / x.sqrt().sqrt(),
+                2 => call(x),
+                _ => x.exp(),
+            };
+            rows.extend(calibrate_interval::<F>(
+                name,
+                params,
+                truth,
+                seeds,
+                base,
+                width_bound,
+                |s| {
+                    let mut estimator = UniformInterval::new(F::ZERO, F::ONE, f).expect("valid");
+                    let policy = NonFinitePolicy::Reject;
+                    let run = if integrand == 2 {
+                        replicated_with_means(
+                            &mut estimator,
+                            |r| open_owen_replicate(replicate_seed(base, s), r),
+                            128,
+                            128,
+                            policy,
+                        )
+                    } else {
+                        replicated_with_means(
+                            &mut estimator,
+                            |r| owen_replicate(replicate_seed(base, s), r),
+                            128,
+                            128,
+                            policy,
+                        )
+                    }
+                    .expect("positive counts");
+                    let estimate = run.report.estimate;
+                    (
+                        estimate.value,
+                        run.bootstrap_t_interval(0.95).expect("128 finite means"),
+                        estimate.confidence_interval(0.95).expect("valid level"),
+                    )
+                },
+            ));
         }
     }
     // The diagnostic that says so: the replicates' term variances disagree (variance_spread
@@ -772,6 +915,84 @@ mod tests {
                 "{} [{}] {} {}: {:.4} (p = {:.3e}, n = {})",
                 row.sampler, row.params, row.precision, row.test, row.statistic, row.p_value, row.n
             );
+        }
+    }
+
+    #[test]
+    fn a_short_or_wide_interval_is_caught() {
+        // The t-interval of 100 uniform terms, and the same interval halved or widened 1.5×.
+        let run = |scale: f64| {
+            move |s: u64| {
+                let estimate = UniformInterval::new(0.0f64, 1.0, |x| x)
+                    .expect("valid")
+                    .estimate(&mut Pcg32::from_seed_and_index(9, s), 100);
+                let t = estimate.confidence_interval(0.95).expect("valid level");
+                let half = scale * t.half_width();
+                let scaled = ConfidenceInterval {
+                    lower: estimate.value - half,
+                    upper: estimate.value + half,
+                    level: 0.95,
+                };
+                (estimate.value, scaled, t)
+            }
+        };
+        let same = calibrate_interval::<f64>("same", "", 0.5, 1000, 1, Some(1.1), run(1.0));
+        assert!(same.iter().all(|row| row.p_value > 1e-3), "{same:?}");
+        let short = calibrate_interval::<f64>("short", "", 0.5, 1000, 1, None, run(0.5));
+        assert!(short[0].p_value < 1e-10, "{:?}", short[0]);
+        let wide = calibrate_interval::<f64>("wide", "", 0.5, 1000, 1, Some(1.1), run(1.5));
+        assert!(wide[2].p_value < 1e-10, "{:?}", wide[2]);
+    }
+
+    /// The study behind the bootstrap-t rows: the coverage of the t-interval and of the
+    /// bootstrap-t interval over 1000 seeds, and the bootstrap-t's mean width over the t's, for
+    /// R replicates of n Owen-scrambled Sobol points (f64):
+    /// `cargo test -p xtask --release -- --ignored --nocapture heavy_tail_interval_study`.
+    #[test]
+    #[ignore = "a study: run by hand in release mode"]
+    fn heavy_tail_interval_study() {
+        let call = |u: f64| {
+            let z: f64 = StandardNormal.sample(u);
+            (z.exp() - 1.0).max(0.0)
+        };
+        let call_truth = 0.5f64.exp() * 0.841_344_746_068_542_9 - 0.5;
+        type Integrand<'a> = &'a dyn Fn(f64) -> f64;
+        let integrands: [(&str, f64, Integrand); 4] = [
+            ("x^(-1/4)", 4.0 / 3.0, &|x: f64| 1.0 / x.sqrt().sqrt()),
+            ("call payoff", call_truth, &call),
+            ("e^x", std::f64::consts::E - 1.0, &|x: f64| x.exp()),
+            ("x^(-1/2)", 2.0, &|x: f64| 1.0 / x.sqrt()),
+        ];
+        println!("| integrand | R × n | t | bootstrap-t | width / t's |");
+        for (name, truth, f) in integrands {
+            for (replicates, points) in [(8, 512), (32, 128), (64, 128), (128, 128)] {
+                let (mut t_covered, mut covered, mut ratio) = (0, 0, 0.0);
+                for seed in 0..1000u64 {
+                    let mut estimator = UniformInterval::new(0.0f64, 1.0, f).expect("valid");
+                    let run = replicated_with_means(
+                        &mut estimator,
+                        |r| open_owen_replicate(replicate_seed(seed, 0x5eed), r),
+                        replicates,
+                        points,
+                        NonFinitePolicy::Reject,
+                    )
+                    .expect("positive counts");
+                    let t = run
+                        .report
+                        .estimate
+                        .confidence_interval(0.95)
+                        .expect("valid");
+                    let bootstrap = run.bootstrap_t_interval(0.95).expect("finite means");
+                    t_covered += u32::from(t.contains(truth));
+                    covered += u32::from(bootstrap.contains(truth));
+                    ratio += bootstrap.half_width() / t.half_width() / 1000.0;
+                }
+                println!(
+                    "| {name} | {replicates} × {points} | {:.3} | {:.3} | {ratio:.3} |",
+                    f64::from(t_covered) / 1000.0,
+                    f64::from(covered) / 1000.0
+                );
+            }
         }
     }
 

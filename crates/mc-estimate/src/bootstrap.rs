@@ -1,34 +1,4 @@
 //! The bootstrap-t interval over replicate means: the interval for heavy-tailed RQMC.
-//!
-//! With R replicate means Y₁ … Y_R, mean Ȳ and standard error s/√R, resample the Yᵣ with
-//! replacement B times and take T*_b = (Ȳ*_b − Ȳ)/(s*_b/√R). The interval is
-//! [Ȳ − T*₍B+1−k₎ · s/√R, Ȳ − T*₍k₎ · s/√R] with k = ⌊(B + 1)(1 − level)/2⌋ (Efron and
-//! Tibshirani 1993, §12.5): the quantiles of T* replace the Student-t's ±t, so a right-skewed
-//! set of replicates gets an interval that reaches further up than down.
-//!
-//! **When to use it.** Owen-scrambled replicates of an integrand unbounded at the edge of the
-//! cube are right-skewed: each replicate's mean is dominated by its one point in the extreme
-//! cell. The symmetric t-interval then misses above the truth far more often than 2.5% of the
-//! time. Measured over 1000 seeds (Owen-scrambled Sobol, 95% level):
-//!
-//! | integrand | 8 × 512, t | 8 × 512, bootstrap-t | 128 × 128, t | 128 × 128, bootstrap-t |
-//! |---|---|---|---|---|
-//! | x^(−1/4) | 0.85 | 0.90 | 0.92 | 0.945 |
-//! | (e^Z − 1)⁺, Z = Φ⁻¹(u) | 0.88 | 0.92 | 0.93 | 0.943 |
-//! | eˣ (smooth) | 0.947 | 0.948, 12% wider | 0.942 | 0.942, 0.3% wider |
-//!
-//! No interval over 8 replicates reaches 0.93 on the heavy tails: 8 draws of a Pareto-like
-//! replicate mean do not show its tail, and no method can put in what the data do not hold
-//! (for a mean, no nonparametric interval is valid over all finite-variance laws; Bahadur and
-//! Savage 1956). With 64 or more replicates the bootstrap-t interval is calibrated on them, and
-//! on smooth integrands it is within 1% of the t-interval's width. So: when
-//! [`crate::ReplicatedEstimate::is_fragile`] says the t-interval cannot be relied on, take 64
-//! or more replicates (fewer points each, if the budget is fixed) and this interval.
-//!
-//! An integrand of infinite variance (x^(−1/2) at the cube's edge) has no calibrated interval
-//! at any number of replicates (0.905 at 128 × 128 with the bootstrap-t);
-//! [`crate::ReplicatedEstimate::has_unstable_variance`] flags it. Change variables instead
-//! (x = u² turns ∫₀¹ x^(−1/2) dx into ∫₀¹ 2 du).
 
 use alloc::vec::Vec;
 
@@ -40,8 +10,42 @@ use crate::{ConfidenceInterval, EstimateError};
 /// so that (B + 1)·0.025 is a whole number and the 95% quantiles are order statistics.
 pub const BOOTSTRAP_RESAMPLES: usize = 999;
 
-/// The bootstrap-t interval at `level` over `replicate_means` (see the [module](self) docs),
-/// from `resamples` resamples.
+/// The bootstrap-t interval at `level` over `replicate_means`, from `resamples` resamples.
+///
+/// With R replicate means Y₁ … Y_R, mean Ȳ and standard error s/√R, resample the Yᵣ with
+/// replacement B times and take T*_b = (Ȳ*_b − Ȳ)/(s*_b/√R). The interval is
+/// [Ȳ − T*₍B+1−k₎ · s/√R, Ȳ − T*₍k₎ · s/√R] with k = ⌊(B + 1)(1 − level)/2⌋ (Efron and
+/// Tibshirani 1993, §12.5): the quantiles of T* replace the Student-t's ±t, so a right-skewed
+/// set of replicates gets an interval that reaches further up than down.
+///
+/// **When to use it.** Owen-scrambled replicates of an integrand unbounded at the edge of the
+/// cube are right-skewed: each replicate's mean is dominated by its one point in the extreme
+/// cell. The symmetric t-interval then ends below the truth far more often than 2.5% of the
+/// time. Coverage over 1000 seeds (Owen-scrambled Sobol, 95% level; the study
+/// `heavy_tail_interval_study` in xtask's estimator rows):
+///
+/// | integrand | 8 × 512, t | 8 × 512, bootstrap-t | 128 × 128, t | 128 × 128, bootstrap-t |
+/// |---|---|---|---|---|
+/// | x^(−1/4) | 0.846 | 0.898 | 0.938 | 0.942, 1.10× the t's width |
+/// | (e^Z − 1)⁺, Z = Φ⁻¹(u) | 0.857 | 0.894 | 0.924 | 0.932, 1.08× |
+/// | eˣ (smooth) | 0.941 | 0.956, 1.13× | 0.947 | 0.948, 1.004× |
+/// | x^(−1/2) (infinite variance) | 0.737 | 0.840 | 0.860 | 0.910 |
+///
+/// (Over other seed sets, 128 × 128 gives 0.913–0.938 for the t-interval and 0.933–0.947 for
+/// the bootstrap-t on the two finite-variance tails; `cargo xtask validate`'s rows hold the
+/// bootstrap-t's in [0.93, 0.97] in f32 and f64.)
+///
+/// No interval over 8 replicates reaches 0.93 on the heavy tails: 8 draws of a Pareto-like
+/// replicate mean do not show its tail, and no method can put in what the data do not hold
+/// (for a mean, no nonparametric interval is valid over all finite-variance laws; Bahadur and
+/// Savage 1956). With 128 replicates the bootstrap-t interval is calibrated on them, and on a
+/// smooth integrand it is within 1% of the t-interval's width. So: when
+/// [`crate::ReplicatedEstimate::is_fragile`] says the t-interval cannot be relied on, take 128
+/// replicates (fewer points each, if the budget is fixed) and this interval.
+///
+/// An integrand of infinite variance (x^(−1/2) at the cube's edge) has no calibrated interval
+/// at any number of replicates; [`crate::ReplicatedEstimate::has_unstable_variance`] flags
+/// it. Change variables instead (x = u² turns ∫₀¹ x^(−1/2) dx into ∫₀¹ 2 du).
 ///
 /// The resamples come from one fixed PCG32 stream, so the interval is a pure function of its
 /// arguments: the same means give the same interval on every platform, and adding a constant

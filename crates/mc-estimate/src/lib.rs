@@ -12,7 +12,7 @@
 //! | [`SphereLight`], [`DiskLight`], [`RectangleLight`], [`TriangleLight`], `EnvironmentLight` | lights: sample, pdf (solid angle), radiance, invert |
 //! | [`StratifiedInterval`], [`Antithetic`], [`ControlVariate`] | variance reduction |
 //! | [`replicated`] | randomized QMC: R scrambles, a t-interval over replicates |
-//! | `replicated_with_means`, `bootstrap_t_interval` | RQMC on heavy tails: the bootstrap-t interval over ≥ 64 replicates |
+//! | `replicated_with_means`, `bootstrap_t_interval` | RQMC on heavy tails: the bootstrap-t interval over 128 replicates |
 //! | [`run_until`], `run_replicated_until` | adaptive stopping on a half-width target |
 //! | `parallel` (feature) | rayon, bit-identical for any thread count |
 //!

@@ -1,4 +1,5 @@
-//! Randomized QMC: R independent randomizations, a t-interval over the replicates.
+//! Randomized QMC: R independent randomizations, a t-interval over the replicates (and, with
+//! the means kept, the bootstrap-t interval for heavy tails, `bootstrap_t_interval`).
 
 #[cfg(feature = "alloc")]
 use alloc::vec::Vec;
@@ -130,6 +131,13 @@ impl ReplicatedEstimate {
     /// computed), or their term variances disagree
     /// ([`ReplicatedEstimate::has_unstable_variance`]). A false alarm for normal replicate means
     /// about 5% of the time (from the skewness).
+    ///
+    /// What to do then: for a finite-variance heavy tail, run 128 replicates (fewer points
+    /// each, for the same budget) with `replicated_with_means` and take their bootstrap-t
+    /// interval (`ReplicateMeans::bootstrap_t_interval`, feature `alloc`): calibrated on
+    /// x^(−1/4) and on a call payoff after Φ⁻¹, where the t-interval over 8 replicates covers
+    /// 85–87%. For infinite variance ([`ReplicatedEstimate::has_unstable_variance`]), change
+    /// variables: no interval is calibrated.
     pub fn is_fragile(&self) -> bool {
         !(libm::fabs(self.skewness) <= 2.0 * self.skewness_standard_error())
             || self.has_unstable_variance()
@@ -206,7 +214,7 @@ pub struct ReplicateMeans {
 impl ReplicateMeans {
     /// The bootstrap-t interval at `level` over the replicate means, from
     /// [`crate::BOOTSTRAP_RESAMPLES`] resamples ([`crate::bootstrap_t_interval`]): the interval
-    /// for heavy tails, calibrated where the t-interval is fragile once there are 64 or more
+    /// for heavy tails, calibrated where the t-interval is fragile once there are 128
     /// replicates.
     pub fn bootstrap_t_interval(&self, level: f64) -> Result<ConfidenceInterval, EstimateError> {
         crate::bootstrap_t_interval(&self.means, level, crate::BOOTSTRAP_RESAMPLES)

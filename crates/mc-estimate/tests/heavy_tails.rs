@@ -1,6 +1,7 @@
 //! Heavy tails under RQMC: the replicates' skewness diagnostic, exact on known replicate means,
 //! and flagging the integrands whose t-intervals under-cover (x^(−1/2) at the cube's edge, a
-//! call payoff after an inverse-normal map) far more often than a smooth one.
+//! call payoff after an inverse-normal map) far more often than a smooth one; the bootstrap-t
+//! interval that covers them over many replicates.
 
 use mc_core::UniformSource;
 use mc_estimate::*;
@@ -178,8 +179,9 @@ fn the_diagnostic_flags_heavy_tails_and_not_smooth_integrands() {
     // a false-alarm rate below 10⁻⁴); the heavy tails far more often.
     assert!(smooth_fragile <= 0.12);
     assert!(edge_fragile >= 0.3 && call_fragile >= 0.2);
-    // Today's t-interval under-covers on both heavy tails (the rows in `cargo xtask validate`
-    // record the coverage): this test pins the diagnosis, not a fix.
+    // The t-interval over 8 replicates under-covers on both heavy tails (the rows in `cargo
+    // xtask validate` record the coverage): this test pins the diagnosis. The fix, many
+    // replicates and the bootstrap-t, is tested below.
     assert!(smooth_covered >= 0.9);
     assert!(edge_covered <= 0.9 && call_covered <= 0.93);
 }
