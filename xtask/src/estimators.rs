@@ -644,6 +644,49 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
             },
         ));
     }
+    // Adaptive RQMC on the call payoff at relative 10⁻²: 8 replicates stop too early (their
+    // variance misses the tail: within tolerance in about 88% of runs, a must-be-rejected row);
+    // 128 replicates hold. The oracle: 128 replicates of 128 points meet the tolerance in 94.6%
+    // of runs (64 points: 72%), 16384 calls.
+    for (name, params, replicates) in [
+        (
+            "adaptive-rqmc-call-payoff-8",
+            "(e^Z − 1)⁺, Z = Φ⁻¹(u), u open, 8 scrambles, relative 1e-2 (known to stop early)",
+            8u64,
+        ),
+        (
+            "adaptive-rqmc-call-payoff",
+            "(e^Z − 1)⁺, Z = Φ⁻¹(u), u open, 128 scrambles, relative 1e-2",
+            128,
+        ),
+    ] {
+        if keep(name) {
+            let base = stream(name);
+            let rule = StoppingRule {
+                batch_size: 16,
+                ..StoppingRule::new(0.0, 1e-2).expect("valid")
+            };
+            let mut adaptive = calibrate_adaptive::<F>(name, params, seeds, base, 16384.0, |s| {
+                let mut estimator = UniformInterval::new(F::ZERO, F::ONE, call).expect("valid");
+                let result = run_replicated_until(
+                    &mut estimator,
+                    |r| open_owen_replicate(replicate_seed(base, s), r),
+                    replicates,
+                    &rule,
+                )
+                .expect("finite terms");
+                (
+                    (result.estimate.value - call_truth).abs() <= 1e-2 * call_truth,
+                    result.calls,
+                )
+            });
+            if replicates == 8 {
+                adaptive.truncate(1);
+                adaptive[0].mutant = true;
+            }
+            rows.extend(adaptive);
+        }
+    }
     // The RQMC t-interval over 8 replicates on heavy tails: known under-coverage. The replicate
     // means are right-skewed, each dominated by its one point in the extreme cell, and 8 of them
     // do not show the tail: no interval over 8 replicates reaches [0.93, 0.97] (bootstrap-t:

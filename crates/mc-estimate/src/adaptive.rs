@@ -337,6 +337,12 @@ where
 ///
 /// Measured (1000 seeds each, 8 Owen-scrambled Sobol replicates, ∫ e^(x+yz) over the unit cube,
 /// first batch 16): see the `adaptive-rqmc` rows of `cargo xtask validate`.
+///
+/// **Heavy tails.** On an integrand unbounded at the cube's edge, 8 replicates stop too early:
+/// their variance has not seen the tail. For a call payoff after Φ⁻¹ at relative 10⁻², 8
+/// replicates end within the tolerance in 87% of runs; 128 replicates in 95–97%, at 1.42× the
+/// calls of the smallest fixed size that does as well (the `adaptive-rqmc-call-payoff` rows).
+/// When [`crate::ReplicatedEstimate::is_fragile`] flags an integrand, give it 128 replicates.
 #[cfg(feature = "alloc")]
 pub fn run_replicated_until<F, E, S, M>(
     estimator: &mut E,
