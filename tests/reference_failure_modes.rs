@@ -228,29 +228,29 @@ fn all_zero_tables_are_a_typed_error<F: Float>() {
     let zeros = vec![F::ZERO; 6];
     assert_eq!(
         PiecewiseConstant1D::new(&zeros, F::ZERO, F::ONE).unwrap_err(),
-        InversionError::AllZero
+        InversionError::AllZero { entries: 6 }
     );
     assert_eq!(
         PiecewiseLinear1D::new(&zeros, F::ZERO, F::ONE).unwrap_err(),
-        InversionError::AllZero
+        InversionError::AllZero { entries: 6 }
     );
     assert_eq!(
         AliasTable::new(&zeros).unwrap_err(),
-        InversionError::AllZero
+        InversionError::AllZero { entries: 6 }
     );
     assert_eq!(
         PiecewiseConstant2D::new(&zeros, 3, 2, [F::ZERO; 2], [F::ONE; 2]).unwrap_err(),
-        InversionError::AllZero
+        InversionError::AllZero { entries: 6 }
     );
     assert_eq!(
         Linear::new(F::ZERO, F::ZERO).unwrap_err(),
-        InversionError::AllZero
+        InversionError::AllZero { entries: 2 }
     );
     // Negative zeros are zeros too.
     let negative_zeros = vec![-F::ZERO; 3];
     assert_eq!(
         AliasTable::new(&negative_zeros).unwrap_err(),
-        InversionError::AllZero
+        InversionError::AllZero { entries: 3 }
     );
     assert_eq!(
         AliasTable::<F>::new(&[]).unwrap_err(),

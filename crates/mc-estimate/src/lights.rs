@@ -831,9 +831,11 @@ mod environment {
             if width == 0 || height == 0 {
                 return Err(table_error(InversionError::EmptyTable));
             }
-            let expected = width
-                .checked_mul(height)
-                .ok_or(table_error(InversionError::SizeOverflow))?;
+            let too_big = InversionError::SizeOverflow {
+                requested: width as u128 * height as u128,
+                limit: usize::MAX,
+            };
+            let expected = width.checked_mul(height).ok_or(table_error(too_big))?;
             if radiance.len() != expected {
                 return Err(table_error(InversionError::LengthMismatch {
                     expected,
@@ -853,7 +855,7 @@ mod environment {
             }
             let largest = weights.iter().fold(0.0f64, |m, &w| m.max(w));
             if !(largest > 0.0) {
-                return Err(table_error(InversionError::AllZero));
+                return Err(table_error(InversionError::AllZero { entries: expected }));
             }
             let mut scaled = Vec::with_capacity(expected);
             for (index, &w) in weights.iter().enumerate() {

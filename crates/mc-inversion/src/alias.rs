@@ -100,7 +100,10 @@ impl<F: Float> AliasTable<F> {
         let sum = validated_sum(weights)?;
         let n = weights.len();
         if n > u32::MAX as usize {
-            return Err(InversionError::SizeOverflow);
+            return Err(InversionError::SizeOverflow {
+                requested: n as u128,
+                limit: u32::MAX as usize,
+            });
         }
         let mut probability: Vec<F> = Vec::with_capacity(n);
         probability.extend(

@@ -407,7 +407,7 @@ impl<F: Float> Linear<F> {
         };
         let (a64, b64) = (check("a", a)?, check("b", b)?);
         if a64 == 0.0 && b64 == 0.0 {
-            return Err(InversionError::AllZero);
+            return Err(InversionError::AllZero { entries: 2 });
         }
         let scale = if a64 > b64 { a64 } else { b64 };
         let mut sampler = Self {

@@ -121,7 +121,7 @@ impl<F: Float> Bilinear<F> {
             largest = largest.max(value);
         }
         if largest == 0.0 {
-            return Err(InversionError::AllZero);
+            return Err(InversionError::AllZero { entries: 4 });
         }
         // Scaled by the largest corner first, so the sum (at most 4) cannot overflow.
         let scaled = corners.map(|c| c.into_f64() / largest + 0.0);

@@ -7,7 +7,8 @@ use core::fmt;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum InversionError {
-    /// The table has no entries.
+    /// The table has no entries: its length, or one of its dimensions, is 0. (An empty table
+    /// has no value to carry.)
     EmptyTable,
     /// The table has fewer entries than the sampler needs (a piecewise-linear density needs
     /// two nodes).
@@ -25,18 +26,38 @@ pub enum InversionError {
         value: f64,
     },
     /// Every entry is zero (or, for [`crate::Linear`], both end values are zero; for
-    /// [`crate::Bilinear`], all four corners): there is nothing to normalize.
-    AllZero,
-    /// The entries are finite but their sum overflows f64.
-    SumOverflow,
+    /// [`crate::Bilinear`], all four corners): there is nothing to normalize. At least one
+    /// entry must be > 0.
+    AllZero {
+        /// How many entries there were, all zero (2 for [`crate::Linear`], 4 for
+        /// [`crate::Bilinear`], the pixel count for an environment image).
+        entries: usize,
+    },
+    /// The entries are finite but their sum overflows f64: the sum must be at most
+    /// `f64::MAX`, so the entries need rescaling.
+    SumOverflow {
+        /// How many entries were summed: the table's length (one slice's for a conditional
+        /// table); for a [`crate::WeightedReservoir`], the weights offered so far including
+        /// the one that overflowed, or both reservoirs' counts for a merge.
+        entries: u64,
+    },
     /// The table's integral (bin size × Σ entries) underflows to 0 or overflows f64, so
     /// `integral()` could not report it, though the normalized density may be fine.
     IntegralNotRepresentable {
         /// The integral as computed in f64: 0 or +∞.
         integral: f64,
     },
-    /// A size computation (`width × height`, table lengths) overflows `usize`.
-    SizeOverflow,
+    /// A size computation (`width × height`, table lengths) exceeds what the sampler can
+    /// index: `usize::MAX`, or `u32::MAX` for the tables that store bin indices in 32 bits.
+    SizeOverflow {
+        /// The size asked for, exactly (u128 holds any product of two `usize`): the first
+        /// product or sum that went over `limit` — `width × height`, `columns × rows`, the
+        /// number of slices of a conditional table (the product of its parameter axes'
+        /// lengths, as far as it got), or the length of a table indexed in 32 bits.
+        requested: u128,
+        /// The largest size accepted: `usize::MAX`, or `u32::MAX`.
+        limit: usize,
+    },
     /// A 2D table's length is not `width × height`.
     LengthMismatch {
         /// `width × height`.
@@ -118,29 +139,44 @@ pub enum InversionError {
 impl fmt::Display for InversionError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            Self::EmptyTable => f.write_str("the table is empty"),
+            Self::EmptyTable => {
+                f.write_str("the table is empty: each length and dimension must be ≥ 1")
+            }
             Self::TooFewEntries { minimum, found } => write!(
                 f,
                 "the table has {}, at least {minimum} are needed",
-                Count(found, "entry", "entries")
+                Count(found as u64, "entry", "entries")
             ),
             Self::InvalidEntry { index, value } => write!(
                 f,
                 "table entry {index} is {}: entries must be finite and ≥ 0",
                 Readable(value)
             ),
-            Self::AllZero => f.write_str("every entry is zero: the density cannot be normalized"),
-            Self::SumOverflow => f.write_str("the sum of the entries overflows f64"),
+            Self::AllZero { entries: 1 } => f.write_str("the only entry is zero: it must be > 0"),
+            Self::AllZero { entries } => {
+                write!(
+                    f,
+                    "all {entries} entries are zero: at least one must be > 0"
+                )
+            }
+            Self::SumOverflow { entries } => write!(
+                f,
+                "the sum of {} overflows f64: it must be at most f64::MAX (rescale the entries)",
+                Count(entries, "entry", "entries")
+            ),
             Self::IntegralNotRepresentable { integral } => write!(
                 f,
                 "the table's integral (bin size × sum of entries) is {} in f64: rescale the entries or the domain",
                 Readable(integral)
             ),
-            Self::SizeOverflow => f.write_str("the table size overflows usize"),
+            Self::SizeOverflow { requested, limit } => write!(
+                f,
+                "a table size of {requested} is over the limit of {limit}"
+            ),
             Self::LengthMismatch { expected, found } => write!(
                 f,
                 "the table has {} but its dimensions need {expected}",
-                Count(found, "entry", "entries")
+                Count(found as u64, "entry", "entries")
             ),
             Self::InvalidDomain { min, max } => write!(
                 f,
@@ -211,8 +247,8 @@ impl fmt::Display for Readable {
     }
 }
 
-/// `1 entry`, `2 entries`.
-struct Count(usize, &'static str, &'static str);
+/// `1 entry`, `2 entries`. In u64, which holds every `usize` and a reservoir's stream count.
+struct Count(u64, &'static str, &'static str);
 
 impl fmt::Display for Count {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

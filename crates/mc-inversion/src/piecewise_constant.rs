@@ -270,7 +270,10 @@ impl<F: Float> PiecewiseConstant2D<F> {
         }
         let expected = width
             .checked_mul(height)
-            .ok_or(InversionError::SizeOverflow)?;
+            .ok_or(InversionError::SizeOverflow {
+                requested: width as u128 * height as u128,
+                limit: usize::MAX,
+            })?;
         if values.len() != expected {
             return Err(InversionError::LengthMismatch {
                 expected,

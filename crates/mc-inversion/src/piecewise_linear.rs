@@ -71,7 +71,9 @@ impl<F: Float> PiecewiseLinear1D<F> {
             .collect();
         let sum: f64 = masses.iter().sum();
         if sum.is_infinite() {
-            return Err(InversionError::SumOverflow);
+            return Err(InversionError::SumOverflow {
+                entries: widened.len() as u64,
+            });
         }
         let cdf = Cdf::new(&masses)?;
         let integral = crate::error::checked_integral(sum * grid.bin_width)?;

@@ -81,7 +81,9 @@ impl<T, F: Float> WeightedReservoir<T, F> {
         }
         let sum = self.weight_sum + w;
         if sum.is_infinite() {
-            return Err(InversionError::SumOverflow);
+            return Err(InversionError::SumOverflow {
+                entries: self.count.saturating_add(1),
+            });
         }
         self.weight_sum = sum;
         self.count = self.count.saturating_add(1);
@@ -108,7 +110,9 @@ impl<T, F: Float> WeightedReservoir<T, F> {
         mc_core::debug_assert_canonical!(u);
         let sum = self.weight_sum + other.weight_sum;
         if sum.is_infinite() {
-            return Err(InversionError::SumOverflow);
+            return Err(InversionError::SumOverflow {
+                entries: self.count.saturating_add(other.count),
+            });
         }
         self.weight_sum = sum;
         self.count = self.count.saturating_add(other.count);

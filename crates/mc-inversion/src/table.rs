@@ -26,10 +26,14 @@ pub(crate) fn validate<F: Float>(values: &[F]) -> Result<(Vec<f64>, f64), Invers
         widened.push(value);
     }
     if sum.is_infinite() {
-        return Err(InversionError::SumOverflow);
+        return Err(InversionError::SumOverflow {
+            entries: values.len() as u64,
+        });
     }
     if sum == 0.0 {
-        return Err(InversionError::AllZero);
+        return Err(InversionError::AllZero {
+            entries: values.len(),
+        });
     }
     Ok((widened, sum))
 }
@@ -68,10 +72,14 @@ pub(crate) fn validated_sum<F: Float>(values: &[F]) -> Result<f64, InversionErro
     let sum = ((partial[0] + partial[1]) + (partial[2] + partial[3]))
         + ((partial[4] + partial[5]) + (partial[6] + partial[7]));
     if sum.is_infinite() {
-        return Err(InversionError::SumOverflow);
+        return Err(InversionError::SumOverflow {
+            entries: values.len() as u64,
+        });
     }
     if sum == 0.0 {
-        return Err(InversionError::AllZero);
+        return Err(InversionError::AllZero {
+            entries: values.len(),
+        });
     }
     Ok(sum)
 }
@@ -101,9 +109,15 @@ impl Cdf {
         let n = weights.len();
         // The guide stores bin indices as u32.
         if n > u32::MAX as usize {
-            return Err(InversionError::SizeOverflow);
+            return Err(InversionError::SizeOverflow {
+                requested: n as u128,
+                limit: u32::MAX as usize,
+            });
         }
-        let len = n.checked_add(1).ok_or(InversionError::SizeOverflow)?;
+        let len = n.checked_add(1).ok_or(InversionError::SizeOverflow {
+            requested: n as u128 + 1,
+            limit: usize::MAX,
+        })?;
         let mut cdf = Vec::with_capacity(len);
         cdf.push(0.0);
         if sum > 0.0 {

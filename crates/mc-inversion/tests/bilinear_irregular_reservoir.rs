@@ -314,7 +314,7 @@ fn irregular_errors<F: Float>() {
     ));
     assert_eq!(
         new(&[0.0, 1.0, 2.0], &[0.0; 3]),
-        Err(InversionError::AllZero)
+        Err(InversionError::AllZero { entries: 3 })
     );
     let error = new(&[0.0, 1.0, 2.0], &[1.0, 1.0]).unwrap_err().to_string();
     assert!(error.contains('3') && error.contains('2'), "{error}");
@@ -598,7 +598,7 @@ fn bilinear_equal_corners_are_uniform_exactly_f64() {
 fn bilinear_errors<F: Float>() {
     assert_eq!(
         Bilinear::<F>::new([F::ZERO; 4]),
-        Err(InversionError::AllZero)
+        Err(InversionError::AllZero { entries: 4 })
     );
     assert_eq!(
         Bilinear::<F>::new([F::ONE, F::ONE, -F::ONE, F::ONE]),
@@ -947,7 +947,13 @@ fn table_errors<F: Float>() {
             found: 6
         })
     );
-    assert_eq!(new(&one, usize::MAX, 2), Err(InversionError::SizeOverflow));
+    assert_eq!(
+        new(&one, usize::MAX, 2),
+        Err(InversionError::SizeOverflow {
+            requested: usize::MAX as u128 * 2,
+            limit: usize::MAX
+        })
+    );
     let mut bad = one;
     bad[4] = -F::ONE;
     assert_eq!(
@@ -957,7 +963,10 @@ fn table_errors<F: Float>() {
             value: -1.0
         })
     );
-    assert_eq!(new(&[F::ZERO; 6], 3, 2), Err(InversionError::AllZero));
+    assert_eq!(
+        new(&[F::ZERO; 6], 3, 2),
+        Err(InversionError::AllZero { entries: 6 })
+    );
     assert!(matches!(
         PiecewiseBilinear2D::<F>::new(&one, 3, 2, [F::ONE, F::ZERO], [F::ONE, F::ONE]),
         Err(InversionError::InvalidDomain { .. })
@@ -1171,8 +1180,14 @@ fn reservoir_edges_and_errors_f64() {
     let mut r = WeightedReservoir::<u8, f64>::new();
     r.add(0, f64::MAX, 0.5).unwrap();
     let before = r;
-    assert_eq!(r.add(1, f64::MAX, 0.5), Err(InversionError::SumOverflow));
-    assert_eq!(r.merge(before, 0.5), Err(InversionError::SumOverflow));
+    assert_eq!(
+        r.add(1, f64::MAX, 0.5),
+        Err(InversionError::SumOverflow { entries: 2 })
+    );
+    assert_eq!(
+        r.merge(before, 0.5),
+        Err(InversionError::SumOverflow { entries: 2 })
+    );
     assert_eq!(r, before);
 }
 

@@ -1,8 +1,9 @@
 //! Every `InversionError` variant, constructed through the public constructors.
 
 use mc_inversion::{
-    AliasTable, Exponential, InversionError, Linear, PiecewiseConstant1D, PiecewiseConstant2D,
-    PiecewiseLinear1D, Tent, TruncatedExponential,
+    AliasTable, Bilinear, ConditionalBilinear2D, Exponential, InversionError,
+    IrregularPiecewiseLinear1D, Linear, PiecewiseBilinear2D, PiecewiseConstant1D,
+    PiecewiseConstant2D, PiecewiseLinear1D, Tent, TruncatedExponential, WeightedReservoir,
 };
 
 /// An `InvalidParameter` to compare with: [`assert_error`] compares these by name and value only
@@ -65,6 +66,10 @@ fn empty_table() {
         PiecewiseConstant2D::<f64>::new(&[], 3, 0, [0.0; 2], [1.0; 2]),
         Err(InversionError::EmptyTable)
     );
+    assert_eq!(
+        InversionError::EmptyTable.to_string(),
+        "the table is empty: each length and dimension must be ≥ 1"
+    );
 }
 
 #[test]
@@ -119,51 +124,114 @@ fn invalid_entry_names_its_index() {
     assert!(AliasTable::<f64>::new(&[-0.0, 1.0]).is_ok());
 }
 
+/// `AllZero` carries how many entries there were, all zero.
 #[test]
 fn all_zero() {
+    let zero = |entries| Some(InversionError::AllZero { entries });
     assert_eq!(
-        PiecewiseConstant1D::<f32>::new(&[0.0, 0.0], 0.0, 1.0),
-        Err(InversionError::AllZero)
+        PiecewiseConstant1D::<f32>::new(&[0.0, 0.0], 0.0, 1.0).err(),
+        zero(2)
     );
     assert_eq!(
-        PiecewiseLinear1D::<f64>::new(&[0.0, -0.0], 0.0, 1.0),
-        Err(InversionError::AllZero)
+        PiecewiseLinear1D::<f64>::new(&[0.0, -0.0, 0.0], 0.0, 1.0).err(),
+        zero(3)
     );
-    assert_eq!(AliasTable::<f64>::new(&[0.0]), Err(InversionError::AllZero));
+    assert_eq!(AliasTable::<f64>::new(&[0.0]).err(), zero(1));
+    assert_eq!(AliasTable::<f32>::new(&[0.0; 7]).err(), zero(7));
     assert_eq!(
-        PiecewiseConstant2D::<f32>::new(&[0.0; 4], 2, 2, [0.0; 2], [1.0; 2]),
-        Err(InversionError::AllZero)
+        PiecewiseConstant2D::<f32>::new(&[0.0; 6], 3, 2, [0.0; 2], [1.0; 2]).err(),
+        zero(6)
     );
-    assert_eq!(Linear::<f32>::new(0.0, 0.0), Err(InversionError::AllZero));
+    assert_eq!(
+        PiecewiseBilinear2D::<f64>::new(&[0.0; 6], 2, 3, [0.0; 2], [1.0; 2]).err(),
+        zero(6)
+    );
+    assert_eq!(
+        IrregularPiecewiseLinear1D::<f64>::new(&[0.0, 1.0, 3.0, 4.0], &[0.0; 4]).err(),
+        zero(4)
+    );
+    // Linear's two end values, Bilinear's four corners.
+    assert_eq!(Linear::<f32>::new(0.0, 0.0).err(), zero(2));
+    assert_eq!(Bilinear::<f64>::new([0.0; 4]).err(), zero(4));
 }
 
+/// `SumOverflow` carries how many entries were summed: the table's length, one slice's for a
+/// conditional table, the weights offered for a reservoir.
 #[test]
 fn sum_overflow() {
+    let overflow = |entries| Some(InversionError::SumOverflow { entries });
     let huge = [f64::MAX, f64::MAX];
     assert_eq!(
-        PiecewiseConstant1D::<f64>::new(&huge, 0.0, 1.0),
-        Err(InversionError::SumOverflow)
+        PiecewiseConstant1D::<f64>::new(&huge, 0.0, 1.0).err(),
+        overflow(2)
     );
     assert_eq!(
-        PiecewiseLinear1D::<f64>::new(&huge, 0.0, 1.0),
-        Err(InversionError::SumOverflow)
+        PiecewiseConstant1D::<f64>::new(&[1.0, f64::MAX, f64::MAX], 0.0, 1.0).err(),
+        overflow(3)
     );
     assert_eq!(
-        AliasTable::<f64>::new(&huge),
-        Err(InversionError::SumOverflow)
+        PiecewiseLinear1D::<f64>::new(&huge, 0.0, 1.0).err(),
+        overflow(2)
+    );
+    assert_eq!(AliasTable::<f64>::new(&huge).err(), overflow(2));
+    // Past the eight interleaved partial sums of the alias table's sum.
+    assert_eq!(AliasTable::<f64>::new(&[f64::MAX; 11]).err(), overflow(11));
+    assert_eq!(
+        PiecewiseConstant2D::<f64>::new(&huge, 2, 1, [0.0; 2], [1.0; 2]).err(),
+        overflow(2)
     );
     assert_eq!(
-        PiecewiseConstant2D::<f64>::new(&huge, 2, 1, [0.0; 2], [1.0; 2]),
-        Err(InversionError::SumOverflow)
+        PiecewiseBilinear2D::<f64>::new(&[f64::MAX; 6], 3, 2, [0.0; 2], [1.0; 2]).err(),
+        overflow(6)
     );
+    // One slice of four entries, of a two-slice table.
+    let mut values = [1.0f64; 8];
+    values[4..].fill(f64::MAX);
+    assert_eq!(
+        ConditionalBilinear2D::<f64, 1>::new(&values, 2, 2, [0.0; 2], [1.0; 2], [&[0.0, 1.0]])
+            .err(),
+        overflow(4)
+    );
+    // A reservoir: the weights offered so far (a zero one too), with the one that overflowed.
+    let mut reservoir = WeightedReservoir::<u8, f64>::new();
+    reservoir.add(0, f64::MAX, 0.5).unwrap();
+    reservoir.add(1, 0.0, 0.5).unwrap();
+    let before = reservoir;
+    assert_eq!(reservoir.add(2, f64::MAX, 0.5).err(), overflow(3));
+    // A merge: both reservoirs' counts.
+    assert_eq!(reservoir.merge(before, 0.5).err(), overflow(4));
+    assert_eq!(reservoir, before);
 }
 
+/// `SizeOverflow` carries the size asked for, exactly (past `usize`), and the limit.
 #[test]
 fn size_overflow() {
+    let too_big = |requested, limit| Some(InversionError::SizeOverflow { requested, limit });
+    let twice = usize::MAX as u128 * 2;
     assert_eq!(
-        PiecewiseConstant2D::<f32>::new(&[1.0], usize::MAX, 2, [0.0; 2], [1.0; 2]),
-        Err(InversionError::SizeOverflow)
+        PiecewiseConstant2D::<f32>::new(&[1.0], usize::MAX, 2, [0.0; 2], [1.0; 2]).err(),
+        too_big(twice, usize::MAX)
     );
+    assert_eq!(
+        PiecewiseBilinear2D::<f64>::new(&[1.0], 3, usize::MAX, [0.0; 2], [1.0; 2]).err(),
+        too_big(usize::MAX as u128 * 3, usize::MAX)
+    );
+    let conditional = |columns, rows| {
+        ConditionalBilinear2D::<f64, 1>::new(
+            &[1.0],
+            columns,
+            rows,
+            [0.0; 2],
+            [1.0; 2],
+            [&[0.0, 1.0]],
+        )
+        .err()
+    };
+    // columns × rows overflows.
+    assert_eq!(conditional(usize::MAX, 2), too_big(twice, usize::MAX));
+    // columns × rows = 2^(bits − 1) fits, times the 2 slices does not.
+    let half = usize::MAX / 2 + 1;
+    assert_eq!(conditional(half, 1), too_big(half as u128 * 2, usize::MAX));
 }
 
 #[test]
@@ -294,9 +362,12 @@ fn every_variant_displays() {
             index: 3,
             value: -1.0,
         },
-        InversionError::AllZero,
-        InversionError::SumOverflow,
-        InversionError::SizeOverflow,
+        InversionError::AllZero { entries: 5 },
+        InversionError::SumOverflow { entries: 6 },
+        InversionError::SizeOverflow {
+            requested: 1 << 70,
+            limit: usize::MAX,
+        },
         InversionError::LengthMismatch {
             expected: 4,
             found: 3,
@@ -316,6 +387,11 @@ fn every_variant_displays() {
             InversionError::InvalidEntry { .. } => assert!(text.contains('3')),
             InversionError::UnrepresentableBin { .. } => assert!(text.contains('7')),
             InversionError::InvalidParameter { .. } => assert!(text.contains("rate")),
+            InversionError::AllZero { .. } => assert!(text.contains('5')),
+            InversionError::SumOverflow { .. } => assert!(text.contains('6')),
+            InversionError::SizeOverflow { .. } => {
+                assert!(text.contains("1180591620717411303424"))
+            }
             _ => {}
         }
     }
@@ -377,4 +453,48 @@ fn messages_are_readable() {
     assert!(tiny.contains("e-45:") && !tiny.contains("0000"), "{tiny}");
     let zero = InversionError::InvalidDomain { min: 0.0, max: 0.0 }.to_string();
     assert!(zero.contains("[0, 0]"), "{zero}");
+}
+
+/// The messages of the variants that carry a count or a size, word for word: what was given,
+/// and what is valid.
+#[test]
+fn count_and_size_messages_say_the_valid_range() {
+    let message = |error: InversionError| error.to_string();
+    assert_eq!(
+        message(InversionError::AllZero { entries: 1 }),
+        "the only entry is zero: it must be > 0"
+    );
+    assert_eq!(
+        message(InversionError::AllZero { entries: 4 }),
+        "all 4 entries are zero: at least one must be > 0"
+    );
+    assert_eq!(
+        Linear::<f64>::new(0.0, 0.0).unwrap_err().to_string(),
+        "all 2 entries are zero: at least one must be > 0"
+    );
+    assert_eq!(
+        message(InversionError::SumOverflow { entries: 1 }),
+        "the sum of 1 entry overflows f64: it must be at most f64::MAX (rescale the entries)"
+    );
+    assert_eq!(
+        AliasTable::<f64>::new(&[f64::MAX; 3])
+            .unwrap_err()
+            .to_string(),
+        "the sum of 3 entries overflows f64: it must be at most f64::MAX (rescale the entries)"
+    );
+    // Past u32 and usize: the size is exact.
+    assert_eq!(
+        message(InversionError::SizeOverflow {
+            requested: 36893488147419103230,
+            limit: 4294967295,
+        }),
+        "a table size of 36893488147419103230 is over the limit of 4294967295"
+    );
+    #[cfg(target_pointer_width = "64")]
+    assert_eq!(
+        PiecewiseConstant2D::<f32>::new(&[1.0], usize::MAX, 2, [0.0; 2], [1.0; 2])
+            .unwrap_err()
+            .to_string(),
+        "a table size of 36893488147419103230 is over the limit of 18446744073709551615"
+    );
 }

@@ -126,19 +126,27 @@ impl<F: Float, const P: usize> ConditionalBilinear2D<F, P> {
                 }
                 previous = value;
             }
-            slice_count = slice_count
-                .checked_mul(axis_values.len())
-                .ok_or(InversionError::SizeOverflow)?;
+            let too_big = InversionError::SizeOverflow {
+                requested: slice_count as u128 * axis_values.len() as u128,
+                limit: usize::MAX,
+            };
+            slice_count = slice_count.checked_mul(axis_values.len()).ok_or(too_big)?;
         }
         if columns == 0 || rows == 0 {
             return Err(InversionError::EmptyTable);
         }
         let slice_len = columns
             .checked_mul(rows)
-            .ok_or(InversionError::SizeOverflow)?;
+            .ok_or(InversionError::SizeOverflow {
+                requested: columns as u128 * rows as u128,
+                limit: usize::MAX,
+            })?;
         let expected = slice_len
             .checked_mul(slice_count)
-            .ok_or(InversionError::SizeOverflow)?;
+            .ok_or(InversionError::SizeOverflow {
+                requested: slice_len as u128 * slice_count as u128,
+                limit: usize::MAX,
+            })?;
         if values.len() != expected {
             return Err(InversionError::LengthMismatch {
                 expected,
@@ -164,7 +172,7 @@ impl<F: Float, const P: usize> ConditionalBilinear2D<F, P> {
                     index: slice * slice_len + index,
                     value,
                 },
-                InversionError::AllZero => InversionError::ZeroSlice { slice },
+                InversionError::AllZero { .. } => InversionError::ZeroSlice { slice },
                 other => other,
             })?;
             // Σ_cells (corner sum)/4, as in PiecewiseBilinear2D.
@@ -177,7 +185,9 @@ impl<F: Float, const P: usize> ConditionalBilinear2D<F, P> {
                 .windows(2)
                 .fold(0.0, |s, w| s + (0.5 * w[0] + 0.5 * w[1]));
             if unit_integral.is_infinite() {
-                return Err(InversionError::SumOverflow);
+                return Err(InversionError::SumOverflow {
+                    entries: slice_len as u64,
+                });
             }
             crate::error::checked_integral(unit_integral * grid_x.bin_width * grid_y.bin_width)?;
             // Each value is at most 4× the unit integral, so the mean-1 densities are at most

@@ -100,7 +100,10 @@ impl<F: Float> PiecewiseBilinear2D<F> {
         }
         let expected = columns
             .checked_mul(rows)
-            .ok_or(InversionError::SizeOverflow)?;
+            .ok_or(InversionError::SizeOverflow {
+                requested: columns as u128 * rows as u128,
+                limit: usize::MAX,
+            })?;
         if values.len() != expected {
             return Err(InversionError::LengthMismatch {
                 expected,
@@ -126,7 +129,9 @@ impl<F: Float> PiecewiseBilinear2D<F> {
             .windows(2)
             .fold(0.0, |s, w| s + (0.5 * w[0] + 0.5 * w[1]));
         if unit_integral.is_infinite() {
-            return Err(InversionError::SumOverflow);
+            return Err(InversionError::SumOverflow {
+                entries: widened.len() as u64,
+            });
         }
         let integral =
             crate::error::checked_integral(unit_integral * grid_x.bin_width * grid_y.bin_width)?;
