@@ -1,5 +1,6 @@
 //! mc-hemisphere's light geometry (triangles, spherical triangles and rectangles, the
-//! equal-area and lat-long maps): builders and validation cases.
+//! equal-area and lat-long maps): builders and validation cases, and the [`Warp2D`] hooks of
+//! the direction warps among them.
 
 use crate::registry::{Built, CliFloat, Params, list};
 use crate::suite::{Sizes, case};
@@ -11,6 +12,16 @@ use mc_hemisphere::{
 use mc_validate::Domain;
 use mc_validate::erased::{DynSampler, Point};
 use mc_validate::suite::{Case, Check};
+
+#[cfg(test)]
+use super::warps::{Checked, EdgePdf, Moments, Region};
+use super::warps::{
+    EPS, Stressed, Warp2D, away_from_edges, away_from_edges_and_folds, direction, nowhere,
+    u1_below_min_positive, warp_2d,
+};
+#[cfg(test)]
+use mc_core::Float;
+use mc_core::glam::{DVec3, Vec3};
 
 /// A vector parameter `x,y,z`.
 pub(super) fn vector<F: CliFloat>(p: &Params, name: &str) -> Result<F::Vec3, String> {
@@ -261,4 +272,181 @@ pub fn lat_long_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
             c
         })
         .collect()
+}
+
+// --- the 2D hooks: the generic checks' instances and the stress subjects ---------------------
+
+/// The equal-area sphere's [`Warp2D`].
+pub const EQUAL_AREA_SPHERE_2D: Warp2D =
+    warp_2d!(equal_area_sphere_checked, equal_area_sphere_stressed);
+/// The lat-long map's [`Warp2D`].
+pub const LAT_LONG_2D: Warp2D = warp_2d!(lat_long_checked, lat_long_stressed);
+/// The spherical triangle's [`Warp2D`].
+pub const SPHERICAL_TRIANGLE_2D: Warp2D =
+    warp_2d!(spherical_triangle_checked, spherical_triangle_stressed);
+/// The spherical rectangle's [`Warp2D`].
+pub const SPHERICAL_RECTANGLE_2D: Warp2D =
+    warp_2d!(spherical_rectangle_checked, spherical_rectangle_stressed);
+
+/// Uniform on the sphere, its round trip within the documented 8ε (the square's edges, where
+/// the octahedral fold glues u to its mirror, excluded).
+#[cfg(test)]
+fn equal_area_sphere_checked<F: Float>() -> Vec<Checked<F>> {
+    vec![Checked::Direction {
+        name: "equal-area sphere".to_string(),
+        warp: Box::new(EqualAreaSphere),
+        region: Region::Sphere,
+        pdf_rel_tol: 0.0,
+        invert_tol_eps: 8.0,
+        polar: false,
+        moments: Moments::Uniform,
+        about_z: true,
+        edge_pdf: EdgePdf::Positive,
+    }]
+}
+
+/// The z-up map: z = cos πu₁ with u₁ uniform, so E[z] = 0 and E[z²] = ½; the density
+/// 1/(2π² sin θ) is +∞ at the pole u₁ = 0. (A tilted frame is left out: its `pdf` recomputes
+/// sin θ from a direction rounded by about ε, which near the poles differs from
+/// `sample_with_pdf`'s without bound, as documented.)
+#[cfg(test)]
+fn lat_long_checked<F: Float>() -> Vec<Checked<F>> {
+    vec![Checked::Direction {
+        name: "lat-long z-up".to_string(),
+        warp: Box::new(LatLong::<F>::z_up()),
+        region: Region::Sphere,
+        // "agrees to a few ε relative for the axis-aligned frames".
+        pdf_rel_tol: 4.0 * F::epsilon().into_f64(),
+        invert_tol_eps: 8.0,
+        polar: false,
+        moments: Moments::Closed {
+            z: 0.0,
+            z_squared: 0.5,
+        },
+        about_z: true,
+        edge_pdf: EdgePdf::InfiniteAtThePole,
+    }]
+}
+
+/// The octant: uniform (1/Ω) inside, membership checked through the positive density (0
+/// outside); no closed-form moments about z. (The grazing validation row is left out: its
+/// round trip is 12ε near u₁ → 0, within the documented "few ε times 1/(angular size)" but
+/// past the shared contract's 8ε.)
+#[cfg(test)]
+fn spherical_triangle_checked<F: Float>() -> Vec<Checked<F>> {
+    let v = |x: f64, y: f64, z: f64| F::Vec3::new(F::from_f64(x), F::from_f64(y), F::from_f64(z));
+    let rows = [(
+        "spherical triangle octant",
+        [v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0), v(0.0, 0.0, 1.0)],
+    )];
+    rows.into_iter()
+        .map(|(name, [a, b, c])| {
+            let triangle =
+                SphericalTriangle::new(a, b, c).unwrap_or_else(|e| panic!("{name}: {e}"));
+            Checked::Direction {
+                name: name.to_string(),
+                warp: Box::new(triangle),
+                region: Region::Sphere,
+                pdf_rel_tol: 0.0,
+                invert_tol_eps: 8.0,
+                polar: false,
+                moments: Moments::NoClosedForm,
+                about_z: false,
+                edge_pdf: EdgePdf::Positive,
+            }
+        })
+        .collect()
+}
+
+/// The unit square 1 above the point and a grazing wall, as the triangle's.
+#[cfg(test)]
+fn spherical_rectangle_checked<F: Float>() -> Vec<Checked<F>> {
+    let v = |x: f64, y: f64, z: f64| F::Vec3::new(F::from_f64(x), F::from_f64(y), F::from_f64(z));
+    let rows = [
+        (
+            "spherical rectangle above",
+            [v(-0.5, -0.5, 1.0), v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0)],
+        ),
+        (
+            "spherical rectangle wall",
+            [v(1.0, -1.0, 0.0), v(0.0, 2.0, 0.0), v(0.0, 0.0, 0.5)],
+        ),
+    ];
+    rows.into_iter()
+        .map(|(name, [corner, ex, ey])| {
+            let rectangle =
+                SphericalRectangle::new(corner, ex, ey).unwrap_or_else(|e| panic!("{name}: {e}"));
+            Checked::Direction {
+                name: name.to_string(),
+                warp: Box::new(rectangle),
+                region: Region::Sphere,
+                pdf_rel_tol: 0.0,
+                invert_tol_eps: 8.0,
+                polar: false,
+                moments: Moments::NoClosedForm,
+                about_z: false,
+                edge_pdf: EdgePdf::Positive,
+            }
+        })
+        .collect()
+}
+
+fn equal_area_sphere_stressed() -> Vec<Stressed> {
+    vec![Stressed {
+        name: "EqualAreaSphere".into(),
+        eval: direction(EqualAreaSphere, EqualAreaSphere, |_| true),
+        zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
+        // "within about 8ε of the input away from the poles and the square's fold lines".
+        round_trip_region: away_from_edges_and_folds,
+        round_trip_bound: 8.0,
+        consistency_limit: 0.0,
+        pole: false,
+    }]
+}
+
+fn lat_long_stressed() -> Vec<Stressed> {
+    vec![Stressed {
+        name: "LatLong(z up)".into(),
+        eval: direction(LatLong::<f32>::z_up(), LatLong::<f64>::z_up(), |_| true),
+        zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: u1_below_min_positive,
+        // "within about 8ε of the input away from the poles and the seam u ≈ 0".
+        round_trip_region: away_from_edges,
+        round_trip_bound: 8.0,
+        consistency_limit: 4.0 * EPS,
+        pole: false,
+    }]
+}
+
+fn spherical_triangle_stressed() -> Vec<Stressed> {
+    let t32 = SphericalTriangle::new(Vec3::X, Vec3::Y, Vec3::Z).expect("the octant");
+    let t64 = SphericalTriangle::new(DVec3::X, DVec3::Y, DVec3::Z).expect("the octant");
+    vec![Stressed {
+        name: "SphericalTriangle(octant)".into(),
+        eval: direction(t32, t64, move |w| t32.contains(w)),
+        zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
+        round_trip_region: away_from_edges,
+        round_trip_bound: 8.0,
+        consistency_limit: 0.0,
+        pole: false,
+    }]
+}
+
+fn spherical_rectangle_stressed() -> Vec<Stressed> {
+    let r32 = SphericalRectangle::new(Vec3::new(-0.5, -0.5, 1.0), Vec3::X, Vec3::Y)
+        .expect("the unit square above");
+    let r64 = SphericalRectangle::new(DVec3::new(-0.5, -0.5, 1.0), DVec3::X, DVec3::Y)
+        .expect("the unit square above");
+    vec![Stressed {
+        name: "SphericalRectangle(unit square 1 above)".into(),
+        eval: direction(r32, r64, move |w| r32.contains(w)),
+        zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
+        round_trip_region: away_from_edges,
+        round_trip_bound: 8.0,
+        consistency_limit: 0.0,
+        pole: false,
+    }]
 }

@@ -12,7 +12,7 @@ use mc_validate::erased::DynSampler;
 use mc_validate::suite::{Case, Check};
 
 #[cfg(test)]
-use super::warps::{Checked, DynDirection, Moments, Region};
+use super::warps::{Checked, DynDirection, EdgePdf, Moments, Region};
 use super::warps::{
     EPS, Stressed, Warp2D, away_from_edges_and_centre, away_from_seam_and_pole,
     away_from_seam_and_poles, direction, in_disk, in_hemisphere, nowhere, on_an_edge_at_zero,
@@ -146,7 +146,8 @@ pub const CONCENTRIC_DISK_2D: Warp2D = warp_2d!(concentric_disk_checked, concent
 /// The polar disk's [`Warp2D`].
 pub const POLAR_DISK_2D: Warp2D = warp_2d!(polar_disk_checked, polar_disk_stressed);
 
-/// A direction instance of the checks.
+/// A direction instance of the checks whose density depends on z alone and is positive on
+/// the edges.
 #[cfg(test)]
 fn checked_direction<F: Float>(
     name: &str,
@@ -165,6 +166,8 @@ fn checked_direction<F: Float>(
         invert_tol_eps,
         polar,
         moments,
+        about_z: true,
+        edge_pdf: EdgePdf::Positive,
     }
 }
 
@@ -184,16 +187,17 @@ fn uniform_hemisphere_checked<F: Float>() -> Vec<Checked<F>> {
 
 #[cfg(test)]
 fn cosine_hemisphere_checked<F: Float>() -> Vec<Checked<F>> {
-    let warp = Box::new(CosineHemisphere);
-    vec![checked_direction(
-        "cosine hemisphere",
-        warp,
-        Region::Hemisphere,
-        0.0,
-        8.0,
-        false,
-        Moments::Cosine,
-    )]
+    vec![Checked::Direction {
+        name: "cosine hemisphere".to_string(),
+        warp: Box::new(CosineHemisphere),
+        region: Region::Hemisphere,
+        pdf_rel_tol: 0.0,
+        invert_tol_eps: 8.0,
+        polar: false,
+        moments: Moments::Cosine,
+        about_z: true,
+        edge_pdf: EdgePdf::ZeroOnAnEdgeAtZero,
+    }]
 }
 
 #[cfg(test)]
@@ -307,6 +311,7 @@ fn uniform_hemisphere_stressed() -> Vec<Stressed> {
         name: "UniformHemisphere".into(),
         eval: direction(UniformHemisphere, UniformHemisphere, in_hemisphere),
         zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
         round_trip_region: away_from_seam_and_pole,
         round_trip_bound: 4.0,
         consistency_limit: 0.0,
@@ -319,6 +324,7 @@ fn cosine_hemisphere_stressed() -> Vec<Stressed> {
         name: "CosineHemisphere".into(),
         eval: direction(CosineHemisphere, CosineHemisphere, in_hemisphere),
         zero_pdf_allowed: on_an_edge_at_zero,
+        infinite_pdf_allowed: nowhere,
         round_trip_region: away_from_edges_and_centre,
         round_trip_bound: 8.0,
         consistency_limit: 0.0,
@@ -331,6 +337,7 @@ fn uniform_sphere_stressed() -> Vec<Stressed> {
         name: "UniformSphere".into(),
         eval: direction(UniformSphere, UniformSphere, |_| true),
         zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
         round_trip_region: away_from_seam_and_poles,
         round_trip_bound: 4.0,
         consistency_limit: 0.0,
@@ -346,6 +353,7 @@ fn cone_stressed() -> Vec<Stressed> {
         name: format!("UniformCone(θmax = {theta})"),
         eval: direction(cone32, cone64, move |w| cone32.contains(w)),
         zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
         round_trip_region: away_from_seam_and_pole,
         round_trip_bound: 8.0,
         consistency_limit: 0.0,
@@ -361,6 +369,7 @@ fn cosine_power_stressed() -> Vec<Stressed> {
         name: format!("CosinePowerLobe({exponent})"),
         eval: direction(lobe32, lobe64, in_hemisphere),
         zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
         round_trip_region: away_from_seam_and_pole,
         round_trip_bound: 8.0,
         consistency_limit: 64.0 * EPS * f64::from(exponent),
@@ -373,6 +382,7 @@ fn concentric_disk_stressed() -> Vec<Stressed> {
         name: "ConcentricDisk".into(),
         eval: planar(ConcentricDisk, ConcentricDisk, in_disk),
         zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
         round_trip_region: away_from_edges_and_centre,
         round_trip_bound: 4.0,
         consistency_limit: 0.0,
@@ -385,6 +395,7 @@ fn polar_disk_stressed() -> Vec<Stressed> {
         name: "PolarDisk".into(),
         eval: planar(PolarDisk, PolarDisk, in_disk),
         zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
         round_trip_region: away_from_seam_and_pole,
         round_trip_bound: 4.0,
         consistency_limit: 0.0,

@@ -496,6 +496,7 @@ fn piecewise_constant_2d_stressed() -> Vec<Stressed> {
             (0.0..=2.0).contains(&p.x) && (-1.0..=1.0).contains(&p.y)
         }),
         zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
         round_trip_region: everywhere,
         round_trip_bound: f64::INFINITY,
         consistency_limit: 0.0,

@@ -14,6 +14,8 @@ pub mod warps;
 #[cfg(test)]
 mod continuous_checks;
 #[cfg(test)]
+mod hook_coverage;
+#[cfg(test)]
 mod warp_checks;
 
 use crate::registry::{Built, CliFloat, Param, Params};
@@ -45,6 +47,11 @@ pub struct Entry {
     /// For a 2D warp: the instances of the generic checks (`catalogue`'s tests) and the
     /// subjects of the stress suite's 2D part (`cargo xtask stress --only warps`).
     pub warp: Option<Warp2D>,
+    /// For an entry that draws directions or points of the plane but carries no [`Warp2D`],
+    /// or a direction entry whose hook has no instances of the generic checks: why not
+    /// (`catalogue`'s tests require one or the other).
+    #[cfg(test)]
+    pub no_warp: Option<&'static str>,
 }
 
 /// A parameter that must be given.
@@ -68,18 +75,25 @@ const fn optional(name: &'static str, shape: &'static str) -> Param {
 /// `entry!(name, [params], module::builder, module::cases)`: both precisions of a generic
 /// builder and a generic case list; a continuous 1D sampler adds
 /// `, continuous: module::CONSTANT` (its [`Continuous1D`]), a 2D warp `, warp: module::CONSTANT`
-/// (its [`Warp2D`]).
+/// (its [`Warp2D`]), a direction or planar sampler without one `, no_warp: "why"` (and a hook
+/// without the generic checks `, warp: module::CONSTANT, no_warp: "why"`).
 macro_rules! entry {
     ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident) => {
-        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None, None)
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None, None, None)
     };
     ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident, continuous: $hook_module:ident::$hook:ident) => {
-        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, Some($hook_module::$hook), None)
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, Some($hook_module::$hook), None, None)
     };
     ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident, warp: $hook_module:ident::$hook:ident) => {
-        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None, Some($hook_module::$hook))
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None, Some($hook_module::$hook), None)
     };
-    (@ $name:literal, [$($param:expr),*], $module:ident::$build:ident, $cases_module:ident::$cases:ident, $continuous:expr, $warp:expr) => {
+    ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident, warp: $hook_module:ident::$hook:ident, no_warp: $why:literal) => {
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None, Some($hook_module::$hook), Some($why))
+    };
+    ($name:literal, [$($param:expr),* $(,)?], $module:ident::$build:ident, $cases_module:ident::$cases:ident, no_warp: $why:literal) => {
+        entry!(@ $name, [$($param),*], $module::$build, $cases_module::$cases, None, None, Some($why))
+    };
+    (@ $name:literal, [$($param:expr),*], $module:ident::$build:ident, $cases_module:ident::$cases:ident, $continuous:expr, $warp:expr, $no_warp:expr) => {
         Entry {
             name: $name,
             params: &[$($param),*],
@@ -89,6 +103,8 @@ macro_rules! entry {
             cases_f64: $cases_module::$cases::<f64>,
             continuous: $continuous,
             warp: $warp,
+            #[cfg(test)]
+            no_warp: $no_warp,
         }
     };
 }
@@ -257,7 +273,8 @@ pub const ENTRIES: &[Entry] = &[
         "bilinear",
         [required("corners", " v00,v10,v01,v11")],
         distributions::bilinear,
-        distributions::bilinear_cases
+        distributions::bilinear_cases,
+        no_warp: "a non-uniform density on the plane: the generic checks know directions and uniform disks; no stress subject yet"
     ),
     entry!(
         "piecewise-bilinear-2d",
@@ -267,13 +284,15 @@ pub const ENTRIES: &[Entry] = &[
             required("rows", " R")
         ],
         distributions::piecewise_bilinear_2d,
-        distributions::piecewise_bilinear_2d_cases
+        distributions::piecewise_bilinear_2d_cases,
+        no_warp: "a non-uniform density on the plane: the generic checks know directions and uniform disks; no stress subject yet"
     ),
     entry!(
         "conditional-bilinear-2d",
         [required("values", " 9 per slice"), required("theta", " T")],
         distributions::conditional_bilinear_2d,
-        distributions::conditional_bilinear_2d_cases
+        distributions::conditional_bilinear_2d_cases,
+        no_warp: "a non-uniform density on the plane: the generic checks know directions and uniform disks; no stress subject yet"
     ),
     entry!(
         "weighted-reservoir",
@@ -289,7 +308,9 @@ pub const ENTRIES: &[Entry] = &[
             optional("wo", " x,y,z")
         ],
         lobes::ggx,
-        lobes::ggx_cases
+        lobes::ggx_cases,
+        warp: lobes::GGX_2D,
+        no_warp: "stress only: no round-trip bound is stated and the error grows toward u₀ → 1 (the cap's antipode; 133ε at u₀ = 0.995 for α = 1 at grazing, f64)"
     ),
     entry!(
         "ggx-reflection",
@@ -299,7 +320,8 @@ pub const ENTRIES: &[Entry] = &[
             optional("wo", " x,y,z")
         ],
         lobes::ggx_reflection,
-        lobes::ggx_reflection_cases
+        lobes::ggx_reflection_cases,
+        no_warp: "f32 samples are up to 4.45ε off unit length (2(ωo·m)m − ωo, not renormalized), past both suites' unit-length checks: reported, not loosened"
     ),
     entry!(
         "beckmann",
@@ -309,21 +331,30 @@ pub const ENTRIES: &[Entry] = &[
             optional("wo", " x,y,z")
         ],
         lobes::beckmann,
-        lobes::beckmann_cases
+        lobes::beckmann_cases,
+        warp: lobes::BECKMANN_2D
     ),
     entry!(
         "henyey-greenstein",
         [required("g", " G")],
         lobes::henyey_greenstein,
-        lobes::henyey_greenstein_cases
+        lobes::henyey_greenstein_cases,
+        warp: lobes::HENYEY_GREENSTEIN_2D
     ),
     entry!(
         "von-mises-fisher",
         [required("kappa", " K")],
         lobes::von_mises_fisher,
-        lobes::von_mises_fisher_cases
+        lobes::von_mises_fisher_cases,
+        warp: lobes::VON_MISES_FISHER_2D
     ),
-    entry!("triangle", [], geometry::triangle, geometry::triangle_cases),
+    entry!(
+        "triangle",
+        [],
+        geometry::triangle,
+        geometry::triangle_cases,
+        no_warp: "barycentrics with density 2 on the reference triangle: neither a direction nor a uniform disk"
+    ),
     entry!(
         "triangle-surface",
         [
@@ -332,7 +363,8 @@ pub const ENTRIES: &[Entry] = &[
             required("p2", " x,y,z")
         ],
         geometry::triangle_surface,
-        geometry::triangle_surface_cases
+        geometry::triangle_surface_cases,
+        no_warp: "a point of a surface in 3D (density per unit area), not a unit direction"
     ),
     entry!(
         "spherical-triangle",
@@ -342,7 +374,8 @@ pub const ENTRIES: &[Entry] = &[
             required("c", " x,y,z")
         ],
         geometry::spherical_triangle,
-        geometry::spherical_triangle_cases
+        geometry::spherical_triangle_cases,
+        warp: geometry::SPHERICAL_TRIANGLE_2D
     ),
     entry!(
         "spherical-rectangle",
@@ -352,19 +385,22 @@ pub const ENTRIES: &[Entry] = &[
             required("edge-y", " x,y,z")
         ],
         geometry::spherical_rectangle,
-        geometry::spherical_rectangle_cases
+        geometry::spherical_rectangle_cases,
+        warp: geometry::SPHERICAL_RECTANGLE_2D
     ),
     entry!(
         "equal-area-sphere",
         [],
         geometry::equal_area_sphere,
-        geometry::equal_area_sphere_cases
+        geometry::equal_area_sphere_cases,
+        warp: geometry::EQUAL_AREA_SPHERE_2D
     ),
     entry!(
         "lat-long",
         [optional("up", " x,y,z")],
         geometry::lat_long,
-        geometry::lat_long_cases
+        geometry::lat_long_cases,
+        warp: geometry::LAT_LONG_2D
     ),
     entry!(
         "uniform",

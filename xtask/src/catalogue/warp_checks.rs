@@ -1,6 +1,7 @@
 //! The invariants every 2D warp keeps, run on the catalogue's one list of them (each entry's
 //! [`Warp2D`] checked instances: the hemispheres, the sphere, cones through every constructor,
-//! cosine-power lobes from n = 0 to 10⁶, the disks), in f32 and f64: edge inputs, a dense grid
+//! cosine-power lobes from n = 0 to 10⁶, mc-scatter's lobes, spherical polygons, the
+//! equal-area and lat-long maps, the disks), in f32 and f64: edge inputs, a dense grid
 //! and pseudo-random inputs (finite, unit length, inside the domain, pdf consistent with
 //! `sample_with_pdf`, the stated round trip away from the seams), the finite-difference Jacobian
 //! against the pdf (f64), the pdf integrating to 1, the first moments against closed forms, and
@@ -10,7 +11,7 @@
 #[path = "../../../crates/mc-hemisphere/tests/common/mod.rs"]
 mod common;
 
-use super::warps::{Checked, DynDirection, Moments, Region};
+use super::warps::{Checked, DynDirection, EdgePdf, Moments, Region};
 use super::{Warp2D, warps_2d};
 use common::{
     Domain, Hash, contract, cross, edge_inputs, eps, grid, in_domain, integrate_radial, norm,
@@ -47,6 +48,9 @@ struct DirectionWarp<F: Float> {
     /// Whether the pole is at u₀ = 0 (polar-type map; u₁ is meaningless there).
     polar: bool,
     moments: Moments,
+    /// Whether the density depends on z alone.
+    about_z: bool,
+    edge_pdf: EdgePdf,
 }
 
 /// A checked disk warp.
@@ -69,6 +73,8 @@ fn direction_warps<F: Precision>() -> Vec<DirectionWarp<F>> {
                 invert_tol_eps,
                 polar,
                 moments,
+                about_z,
+                edge_pdf,
             } => Some(DirectionWarp {
                 name,
                 warp,
@@ -81,6 +87,8 @@ fn direction_warps<F: Precision>() -> Vec<DirectionWarp<F>> {
                 invert_tol_eps,
                 polar,
                 moments,
+                about_z,
+                edge_pdf,
             }),
             Checked::Disk { .. } => None,
         })
@@ -98,8 +106,10 @@ fn disks<F: Precision>() -> Vec<Disk<F>> {
         .collect()
 }
 
-/// The checks cover what the catalogue lists: 3 hemispheres and spheres, 9 cones, 6 lobes and
-/// the 2 disks, in both precisions alike.
+/// The checks cover what the catalogue lists: 3 hemispheres and spheres, 9 cones, 6
+/// cosine-power lobes, Beckmann visible normals, 3 Henyey–Greenstein and 2 von Mises–Fisher
+/// lobes, a spherical triangle and 2 rectangles, the equal-area and lat-long maps (29
+/// directions), and the 2 disks, in both precisions alike.
 #[test]
 fn every_warp_is_checked() {
     let names = |v: Vec<DirectionWarp<f32>>| v.into_iter().map(|w| w.name).collect::<Vec<_>>();
@@ -109,7 +119,7 @@ fn every_warp_is_checked() {
         .map(|w| w.name)
         .collect();
     assert_eq!(single, double);
-    assert_eq!(single.len(), 18, "{single:?}");
+    assert_eq!(single.len(), 29, "{single:?}");
     let disk_names: Vec<String> = disks::<f64>().into_iter().map(|d| d.name).collect();
     assert_eq!(disk_names, ["concentric", "polar"]);
     assert_eq!(disks::<f32>().len(), 2);
@@ -148,8 +158,11 @@ fn check_direction<F: Float>(w: &DirectionWarp<F>, u: [F; 2]) -> (f64, f64) {
     // pdf(sample(u)) agrees with the reported value.
     let q = w.warp.pdf(x);
     let rel = (q.into_f64() - p.into_f64()).abs() / p.into_f64().max(f64::MIN_POSITIVE);
+    // +∞ only where documented: the lat-long map's pole, u₁ = 0 or subnormal.
+    let infinite_allowed =
+        w.edge_pdf == EdgePdf::InfiniteAtThePole && u[1] < F::min_positive_value();
     assert!(
-        p >= F::ZERO && p.is_finite(),
+        p >= F::ZERO && (p.is_finite() || infinite_allowed),
         "{}: bad pdf {p} at {u:?}",
         w.name
     );
@@ -161,7 +174,7 @@ fn check_direction<F: Float>(w: &DirectionWarp<F>, u: [F; 2]) -> (f64, f64) {
     // Zero densities only where documented: the cosine hemisphere's edges u₀ = 0 or u₁ = 0.
     if p == F::ZERO {
         assert!(
-            w.name == "cosine hemisphere" && (u[0] == F::ZERO || u[1] == F::ZERO),
+            w.edge_pdf == EdgePdf::ZeroOnAnEdgeAtZero && (u[0] == F::ZERO || u[1] == F::ZERO),
             "{}: zero pdf at {u:?}",
             w.name
         );
@@ -333,27 +346,38 @@ fn jacobian_matches_pdf_for_the_disks() {
 }
 
 /// ∫ pdf dω over the whole sphere = 1, in (1 − cos θ, φ) coordinates (dω = d(1−cos θ) dφ),
-/// split at the domain's edge. Directions are rounded to F, so this also checks pdf's support
-/// test in F.
+/// split at the domain's edge, for the warps whose density depends on z alone. Directions are
+/// rounded to F, so this also checks pdf's support test in F. On the sphere each half is
+/// integrated from its own pole (the south in 1 + cos θ), on panels shrinking geometrically
+/// down to 10⁻³⁰ there, so that a density singular at the poles (the lat-long map's
+/// 1/sin θ, integrable) is resolved.
 fn pdfs_integrate_to_one<F: Precision>(tol: f64) {
     let phis = [0.3f64, 2.0, 4.5];
-    for w in direction_warps::<F>() {
-        let breaks: Vec<f64> = match w.domain {
-            Domain::Hemisphere => vec![1.0],
-            Domain::Sphere => vec![],
-            Domain::Cone(d) => vec![d],
-        };
+    // The pdf at distance t from the north (z = 1 − t) or the south (z = t − 1) pole.
+    let at = |w: &DirectionWarp<F>, t: f64, north: bool, phi: f64| {
+        let sin = (t * (2.0 - t)).sqrt();
+        let cos = if north { 1.0 - t } else { t - 1.0 };
+        let dir = mc_hemisphere::spherical_direction(
+            F::from_f64(sin),
+            F::from_f64(cos),
+            F::from_f64(phi),
+        );
+        w.warp.pdf(dir).into_f64()
+    };
+    for w in direction_warps::<F>().into_iter().filter(|w| w.about_z) {
         let mut integral = 0.0;
         for &phi in &phis {
-            integral += integrate_radial(2.0, &breaks, 2, &mut |s| {
-                let sin = (s * (2.0 - s)).sqrt();
-                let dir = mc_hemisphere::spherical_direction(
-                    F::from_f64(sin),
-                    F::from_f64(1.0 - s),
-                    F::from_f64(phi),
-                );
-                w.warp.pdf(dir).into_f64()
-            }) * core::f64::consts::TAU;
+            integral += match w.domain {
+                Domain::Sphere => {
+                    let tiny: Vec<f64> = (160..=300).map(|k| 10f64.powf(-0.1 * k as f64)).collect();
+                    integrate_radial(1.0, &tiny, 2, &mut |t| at(&w, t, true, phi))
+                        + integrate_radial(1.0, &tiny, 2, &mut |t| at(&w, t, false, phi))
+                }
+                Domain::Hemisphere => {
+                    integrate_radial(2.0, &[1.0], 2, &mut |s| at(&w, s, true, phi))
+                }
+                Domain::Cone(d) => integrate_radial(2.0, &[d], 2, &mut |s| at(&w, s, true, phi)),
+            } * core::f64::consts::TAU;
         }
         integral /= phis.len() as f64;
         println!(
@@ -397,11 +421,15 @@ fn pdfs_integrate_to_one_f64() {
 }
 
 /// Moments over a stratified (midpoint) grid of u against closed forms: catches maps that cover
-/// their domain twice or flip it, which a local Jacobian check cannot see.
+/// their domain twice or flip it, which a local Jacobian check cannot see. The warps with no
+/// closed form are left out.
 #[test]
 fn moments_match_closed_forms() {
     let n = 256usize;
-    for w in direction_warps::<f64>() {
+    for w in direction_warps::<f64>()
+        .into_iter()
+        .filter(|w| w.moments != Moments::NoClosedForm)
+    {
         let (mut mean_z, mut mean_z2, mut mean_x, mut mean_y) = (0.0, 0.0, 0.0, 0.0);
         for i in 0..n {
             for j in 0..n {
@@ -417,6 +445,8 @@ fn moments_match_closed_forms() {
         let (mean_z, mean_z2) = (mean_z / count, mean_z2 / count);
         // E[z] and E[z²] under each density.
         let (ez, ez2) = match (w.domain, w.moments) {
+            (_, Moments::Closed { z, z_squared }) => (z, z_squared),
+            (_, Moments::NoClosedForm) => unreachable!("filtered out above"),
             (_, Moments::CosinePower(k)) => ((k + 1.0) / (k + 2.0), (k + 1.0) / (k + 3.0)),
             (_, Moments::Cosine) => (2.0 / 3.0, 0.5),
             (Domain::Hemisphere, Moments::Uniform) => (0.5, 1.0 / 3.0),
@@ -439,9 +469,11 @@ fn moments_match_closed_forms() {
             w.name
         );
         assert!(
-            (mean_x / count).abs() <= tol && (mean_y / count).abs() <= tol,
-            "{}",
-            w.name
+            !w.about_z || ((mean_x / count).abs() <= tol && (mean_y / count).abs() <= tol),
+            "{}: E[x] = {}, E[y] = {}",
+            w.name,
+            mean_x / count,
+            mean_y / count
         );
     }
     // Disks: E[r²] = 1/2, E[x] = E[y] = 0.

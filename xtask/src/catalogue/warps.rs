@@ -67,6 +67,11 @@ pub enum Checked<F: Float> {
         polar: bool,
         /// What the moments are compared with in closed form.
         moments: Moments,
+        /// Whether the density depends on z alone: then ∫ pdf dω = 1 is checked in
+        /// (1 − cos θ, φ) at three φ, and the means of x and y against 0.
+        about_z: bool,
+        /// Where the density may be 0 or +∞ at the edge inputs (documented).
+        edge_pdf: EdgePdf,
     },
     /// A uniform disk warp (density 1/π on the unit disk); its round trip is checked within
     /// 8 ε, away from the seam and the centre for a polar map.
@@ -80,6 +85,18 @@ pub enum Checked<F: Float> {
     },
 }
 
+/// Where a checked direction warp's density may leave (0, ∞), as its docs state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg(test)]
+pub enum EdgePdf {
+    /// Finite and positive everywhere.
+    Positive,
+    /// 0 on the edges u₀ = 0 or u₁ = 0 (the cosine hemisphere).
+    ZeroOnAnEdgeAtZero,
+    /// +∞ where u₁ is 0 or subnormal (the lat-long map's pole θ = πu₁ = 0).
+    InfiniteAtThePole,
+}
+
 /// The density a checked direction warp's moments `E[z]`, `E[z²]` are compared with.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg(test)]
@@ -90,6 +107,15 @@ pub enum Moments {
     Cosine,
     /// Proportional to cosⁿ θ on the hemisphere.
     CosinePower(f64),
+    /// These `E[z]` and `E[z²]`.
+    Closed {
+        /// `E[z]`.
+        z: f64,
+        /// `E[z²]`.
+        z_squared: f64,
+    },
+    /// None known in closed form: the moments are not checked.
+    NoClosedForm,
 }
 
 /// One evaluation of an f32 warp at an f32 input, next to its f64 twin.
@@ -120,6 +146,8 @@ pub struct Stressed {
     pub eval: Evaluator,
     /// Where the pdf may be 0 (documented).
     pub zero_pdf_allowed: fn([f32; 2]) -> bool,
+    /// Where the pdf may be +∞ (documented).
+    pub infinite_pdf_allowed: fn([f32; 2]) -> bool,
     /// Where the round-trip bound applies.
     pub round_trip_region: fn([f32; 2]) -> bool,
     /// The round-trip bound in ε = 2⁻²³ (∞: measured only).
@@ -244,6 +272,27 @@ pub fn away_from_seam_and_poles(u: [f32; 2]) -> bool {
 pub fn away_from_edges_and_centre(u: [f32; 2]) -> bool {
     let inner = |x: f32| (MARGIN..=1.0 - MARGIN).contains(&x);
     inner(u[0]) && inner(u[1]) && ((u[0] - 0.5).abs() >= MARGIN || (u[1] - 0.5).abs() >= MARGIN)
+}
+
+/// Away from the square's four edges.
+pub fn away_from_edges(u: [f32; 2]) -> bool {
+    let inner = |x: f32| (MARGIN..=1.0 - MARGIN).contains(&x);
+    inner(u[0]) && inner(u[1])
+}
+
+/// Away from the square's edges, its centre lines u₀ = ½ and u₁ = ½ and the diamond
+/// |2u₀ − 1| + |2u₁ − 1| = 1: the fold lines of the octahedral equal-area map.
+pub fn away_from_edges_and_folds(u: [f32; 2]) -> bool {
+    let (a, b) = ((2.0 * u[0] - 1.0).abs(), (2.0 * u[1] - 1.0).abs());
+    away_from_edges(u)
+        && a >= 2.0 * MARGIN
+        && b >= 2.0 * MARGIN
+        && (a + b - 1.0).abs() >= 2.0 * MARGIN
+}
+
+/// u₁ is 0 or subnormal.
+pub fn u1_below_min_positive(u: [f32; 2]) -> bool {
+    u[1] < f32::MIN_POSITIVE
 }
 
 /// On the edges u₀ = 0 or u₁ = 0.

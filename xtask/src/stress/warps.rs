@@ -12,8 +12,8 @@
 //! Checks: finite and inside the warp's domain (unit length within 8ε for directions, the
 //! hemisphere, the cap, the disk within 4ε, the rectangle); the pdf finite and positive except
 //! where the crate documents a zero (the cosine hemisphere on the square's edges u₀ = 0 or
-//! u₁ = 0); `sample_with_pdf` agreeing with `pdf(sample)`; the round trip `invert(sample(u))`
-//! within the stated bound away from the seam, poles and edges the docs exclude; the error
+//! u₁ = 0) or +∞ (the lat-long map's pole, u₁ = 0 or subnormal); `sample_with_pdf` agreeing
+//! with `pdf(sample)`; the round trip `invert(sample(u))` within the stated bound away from the seam, poles and edges the docs exclude; the error
 //! against the f64 warp; and, near the pole, the relative precision of sin θ (the failure of
 //! `√(1 − z²)`).
 
@@ -87,6 +87,7 @@ struct Stats {
     domain: Worst<[f32; 2]>,
     pdf: Worst<[f32; 2]>,
     documented_zero: u64,
+    documented_infinite: u64,
     consistency: Worst<[f32; 2]>,
     round_trip: Worst<[f32; 2]>,
     round_trip_anywhere: Worst<[f32; 2]>,
@@ -99,6 +100,7 @@ impl Stats {
         self.domain.merge(&o.domain);
         self.pdf.merge(&o.pdf);
         self.documented_zero += o.documented_zero;
+        self.documented_infinite += o.documented_infinite;
         self.consistency.merge(&o.consistency);
         self.round_trip.merge(&o.round_trip);
         self.round_trip_anywhere.merge(&o.round_trip_anywhere);
@@ -115,6 +117,8 @@ fn check(warp: &Stressed, points: &[[f32; 2]], poles: &[[f32; 2]]) -> Stats {
         st.domain.flag(!(finite && e.inside), u);
         if e.pdf == 0.0 && (warp.zero_pdf_allowed)(u) {
             st.documented_zero += 1;
+        } else if e.pdf == f32::INFINITY && (warp.infinite_pdf_allowed)(u) {
+            st.documented_infinite += 1;
         } else {
             st.pdf.flag(!(e.pdf.is_finite() && e.pdf > 0.0), u);
         }
@@ -209,9 +213,17 @@ fn run_warp(
         name.clone(),
         "pdf finite and > 0",
         format!(
-            "{} ({} documented zeros on the edges)",
+            "{} ({} documented zeros on the edges{})",
             ok(&st.pdf),
-            st.documented_zero
+            st.documented_zero,
+            if st.documented_infinite > 0 {
+                format!(
+                    ", {} documented infinities at the pole",
+                    st.documented_infinite
+                )
+            } else {
+                String::new()
+            }
         ),
         at_if(&st.pdf),
         "holds",
@@ -308,6 +320,6 @@ mod tests {
                 names.push(subject.name);
             }
         }
-        assert_eq!(names.len(), 8, "the stress suite's 2D subjects: {names:?}");
+        assert_eq!(names.len(), 16, "the stress suite's 2D subjects: {names:?}");
     }
 }
