@@ -12,6 +12,10 @@ use mc_validate::Domain;
 use mc_validate::erased::{DynSampler, Point};
 use mc_validate::suite::{Case, Check};
 use statrs::distribution::ContinuousCDF;
+
+#[cfg(test)]
+use super::warps::no_checked;
+use super::warps::{Stressed, Warp2D, everywhere, nowhere, planar, warp_2d};
 use std::sync::Arc;
 
 pub fn normal<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
@@ -406,3 +410,54 @@ pub const IRREGULAR_PIECEWISE_LINEAR_1D: Continuous1D = Continuous1D {
     swept: Vec::new,
     ulp_limit: 1,
 };
+
+// --- the 2D hooks: stress subjects only (the generic checks know directions and uniform
+// disks) ------------------------------------------------------------------------------------
+
+/// The bilinear patch's [`Warp2D`].
+pub const BILINEAR_2D: Warp2D = warp_2d!(no_checked, bilinear_stressed);
+/// The piecewise-bilinear table's [`Warp2D`].
+pub const PIECEWISE_BILINEAR_2D_2D: Warp2D = warp_2d!(no_checked, piecewise_bilinear_2d_stressed);
+
+/// In the closed unit square.
+fn in_unit_square(p: mc_core::glam::Vec2) -> bool {
+    (0.0..=1.0).contains(&p.x) && (0.0..=1.0).contains(&p.y)
+}
+
+/// The validation row's corners (a zero corner at the origin); no round-trip bound is stated,
+/// so the round trip is measured only.
+fn bilinear_stressed() -> Vec<Stressed> {
+    let corners = [0.0, 1.0, 3.0, 0.5];
+    let b32 = Bilinear::<f32>::new(corners.map(|c| c as f32)).expect("valid corners");
+    let b64 = Bilinear::<f64>::new(corners).expect("valid corners");
+    vec![Stressed {
+        name: "Bilinear(corners 0, 1, 3, 0.5)".into(),
+        eval: planar(b32, b64, in_unit_square),
+        zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
+        round_trip_region: everywhere,
+        round_trip_bound: f64::INFINITY,
+        consistency_limit: 0.0,
+        pole: false,
+    }]
+}
+
+/// The validation row's 4 × 3 nodes (a zero node, a zero-mass corner cell), measured only.
+fn piecewise_bilinear_2d_stressed() -> Vec<Stressed> {
+    let values = [0.0, 1.0, 2.0, 0.0, 3.0, 1.0, 0.5, 2.0, 5.0, 0.0, 1.0, 2.0];
+    let values32 = values.map(|v| v as f32);
+    let t32 =
+        PiecewiseBilinear2D::<f32>::new(&values32, 4, 3, [0.0; 2], [1.0; 2]).expect("valid table");
+    let t64 =
+        PiecewiseBilinear2D::<f64>::new(&values, 4, 3, [0.0; 2], [1.0; 2]).expect("valid table");
+    vec![Stressed {
+        name: "PiecewiseBilinear2D(4×3 nodes, a zero node and cell)".into(),
+        eval: planar(t32, t64, in_unit_square),
+        zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
+        round_trip_region: everywhere,
+        round_trip_bound: f64::INFINITY,
+        consistency_limit: 0.0,
+        pole: false,
+    }]
+}

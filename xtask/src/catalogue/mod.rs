@@ -274,7 +274,7 @@ pub const ENTRIES: &[Entry] = &[
         [required("corners", " v00,v10,v01,v11")],
         distributions::bilinear,
         distributions::bilinear_cases,
-        no_warp: "a non-uniform density on the plane: the generic checks know directions and uniform disks; no stress subject yet"
+        warp: distributions::BILINEAR_2D
     ),
     entry!(
         "piecewise-bilinear-2d",
@@ -285,14 +285,14 @@ pub const ENTRIES: &[Entry] = &[
         ],
         distributions::piecewise_bilinear_2d,
         distributions::piecewise_bilinear_2d_cases,
-        no_warp: "a non-uniform density on the plane: the generic checks know directions and uniform disks; no stress subject yet"
+        warp: distributions::PIECEWISE_BILINEAR_2D_2D
     ),
     entry!(
         "conditional-bilinear-2d",
         [required("values", " 9 per slice"), required("theta", " T")],
         distributions::conditional_bilinear_2d,
         distributions::conditional_bilinear_2d_cases,
-        no_warp: "a non-uniform density on the plane: the generic checks know directions and uniform disks; no stress subject yet"
+        no_warp: "a slice `at(θ)` borrows its table, which the stress evaluators (owned, 'static) cannot hold; no stress subject yet"
     ),
     entry!(
         "weighted-reservoir",
