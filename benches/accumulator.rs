@@ -6,6 +6,10 @@
 //!
 //! IDs: `ours_push_*` and `ours_extend_from_slice_*` are each timed against `plain_sum_*` of
 //! the same precision (`cargo xtask bench --peers` pairs them).
+//!
+//! The `bootstrap` group times `bootstrap_t_interval` over 128 replicate means (999 resamples)
+//! beside the run it serves, 128 Owen-scrambled Sobol replicates of 128 points of eˣ: the
+//! interval's cost against the cheapest integrand's. No peer: report the ratio of the two.
 
 use std::hint::black_box;
 
@@ -56,5 +60,33 @@ fn accumulate(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, accumulate);
+fn bootstrap(c: &mut Criterion) {
+    use montecarlo::estimate::{
+        BOOTSTRAP_RESAMPLES, NonFinitePolicy, UniformInterval, bootstrap_t_interval,
+        replicated_with_means,
+    };
+    use montecarlo::qmc::{Sequence, Sobol, SobolScramble, replicate_seed};
+    let run = |seed: u64| {
+        let mut estimator = UniformInterval::new(0.0f64, 1.0, |x: f64| x.exp()).expect("valid");
+        replicated_with_means(
+            &mut estimator,
+            |r| Sequence::strict(Sobol::new(SobolScramble::Owen, replicate_seed(seed, r))),
+            128,
+            128,
+            NonFinitePolicy::Reject,
+        )
+        .expect("positive counts")
+    };
+    let means = run(2026).means;
+    let mut group = c.benchmark_group("bootstrap");
+    group.bench_function("bootstrap_t_128_replicates", |b| {
+        b.iter(|| bootstrap_t_interval(black_box(&means), 0.95, BOOTSTRAP_RESAMPLES))
+    });
+    group.bench_function("replicated_128x128_exp", |b| {
+        b.iter(|| black_box(run(black_box(2026)).report.estimate.value))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, accumulate, bootstrap);
 criterion_main!(benches);

@@ -2,7 +2,7 @@
 
 use alloc::vec::Vec;
 
-use mc_rng::Pcg32;
+use mc_rng::Pcg32Lanes;
 
 use crate::{ConfidenceInterval, EstimateError};
 
@@ -47,7 +47,7 @@ pub const BOOTSTRAP_RESAMPLES: usize = 999;
 /// at any number of replicates; [`crate::ReplicatedEstimate::has_unstable_variance`] flags
 /// it. Change variables instead (x = u² turns ∫₀¹ x^(−1/2) dx into ∫₀¹ 2 du).
 ///
-/// The resamples come from one fixed PCG32 stream, so the interval is a pure function of its
+/// The resamples come from one fixed PCG32 stream (four lanes), so the interval is a pure function of its
 /// arguments: the same means give the same interval on every platform, and adding a constant
 /// to every mean moves the interval by it, up to rounding. Equal means give the interval
 /// [Ȳ, Ȳ]; two means give (−∞, +∞), since their resamples have no spread to studentize by.
@@ -110,17 +110,28 @@ pub fn bootstrap_t_interval(
         });
     }
 
-    let mut rng = Pcg32::new(0x6f77_656e_2d62_6f6f, 0x7473_7472_6170_2d74);
+    let mut rng = Pcg32Lanes::<4>::new(0x6f77_656e_2d62_6f6f, 0x7473_7472_6170_2d74);
+    let mut draws = alloc::vec![0u32; count];
     let mut t_star = Vec::with_capacity(resamples);
     for _ in 0..resamples {
-        let (mut sum, mut squares) = (0.0f64, 0.0f64);
-        for _ in 0..count {
-            // ⌊U·R⌋ for a 64-bit U: a bias below R/2⁶⁴.
-            let index = ((u128::from(rng.next_u64()) * count as u128) >> 64) as usize;
-            let d = deviations[index];
-            sum += d;
-            squares += d * d;
+        rng.fill_u32(&mut draws);
+        // Four partial sums, so that the additions do not wait on each other.
+        let (mut sums, mut squares) = ([0.0f64; 4], [0.0f64; 4]);
+        let mut chunks = draws.chunks_exact(4);
+        for chunk in &mut chunks {
+            for lane in 0..4 {
+                let d = deviations[resample_index(chunk[lane], count)];
+                sums[lane] += d;
+                squares[lane] += d * d;
+            }
         }
+        for &draw in chunks.remainder() {
+            let d = deviations[resample_index(draw, count)];
+            sums[0] += d;
+            squares[0] += d * d;
+        }
+        let sum = (sums[0] + sums[1]) + (sums[2] + sums[3]);
+        let squares = (squares[0] + squares[1]) + (squares[2] + squares[3]);
         let shift = sum / r; // Ȳ* − Ȳ
         let variance = ((squares - sum * shift) / (r - 1.0)).max(0.0);
         let resample_error = libm::sqrt(variance / r);
@@ -128,13 +139,11 @@ pub fn bootstrap_t_interval(
             shift / resample_error
         } else if shift == 0.0 {
             0.0
-        } else {
+        } else if shift > 0.0 {
             // One value drawn R times: no spread to studentize by.
-            if shift > 0.0 {
-                f64::INFINITY
-            } else {
-                f64::NEG_INFINITY
-            }
+            f64::INFINITY
+        } else {
+            f64::NEG_INFINITY
         });
     }
     t_star.sort_unstable_by(f64::total_cmp);
@@ -143,6 +152,13 @@ pub fn bootstrap_t_interval(
         upper: mean - t_star[k - 1] * standard_error,
         level,
     })
+}
+
+/// ⌊U·R⌋ for a 32-bit U: index `draw` of R < 2³² replicates, with a bias below R/2³², far under the
+/// bootstrap's own Monte Carlo error.
+#[inline]
+fn resample_index(draw: u32, count: usize) -> usize {
+    ((u64::from(draw) * count as u64) >> 32) as usize
 }
 
 /// Σ dᵢ² − (Σ dᵢ)²/n, the sum of squared deviations (the dᵢ are already centred, so the
