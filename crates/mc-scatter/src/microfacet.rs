@@ -25,7 +25,13 @@ pub trait VisibleNormals<F: Float>: Sampler<F, Uniform = [F; 2], Point = F::Vec3
     fn visible_scale(&self) -> F;
 }
 
-/// The mirror reflection of `wo` about the unit normal `m`: 2(ωo·m)m − ωo.
+/// The mirror reflection of `wo` about the normal `m`: ωi = s·m − ωo with s = 2(ωo·m)/(m·m),
+/// which is 2(ωo·m)m − ωo for a unit m and keeps |ωi| = |ωo| for an m a few ε off unit length.
+///
+/// The rounding of s moves ωi along m and changes |ωi|² by 2(ωo·m)·δs (up to 7ε in f32 with a
+/// sampled m): one Newton step on |s·m − ωo|² = |ωo|² takes it back to about 4ε, leaving ωi's
+/// half vector ωo + ωi = s·m along m. Near grazing (ωo·m → 0) the step would be large and is
+/// not taken: there ωi ≈ −ωo, whose length is already within rounding.
 ///
 /// ```
 /// use mc_core::glam::DVec3;
@@ -34,7 +40,18 @@ pub trait VisibleNormals<F: Float>: Sampler<F, Uniform = [F; 2], Point = F::Vec3
 /// ```
 #[inline]
 pub fn reflect<F: Float, V: Vector3<F>>(wo: V, m: V) -> V {
-    m * (F::TWO * wo.dot(m)) - wo
+    let cosine = wo.dot(m);
+    let s = F::TWO * cosine / m.dot(m);
+    let wi = m * s - wo;
+    // d|ωi|²/ds = 2(ωo·m) at the exact s: the step −e/(2ωo·m), taken when it is a rounding-size
+    // correction of s (at most 8ε of it).
+    let excess = wi.dot(wi) - wo.dot(wo);
+    let step = excess / (F::TWO * cosine);
+    if step.abs() <= F::from_f64(8.0) * F::epsilon() * s.abs() {
+        m * (s - step) - wo
+    } else {
+        wi
+    }
 }
 
 /// Reflected directions ωi = reflect(ωo, m) through normals m drawn from a visible-normal

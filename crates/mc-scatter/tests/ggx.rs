@@ -456,3 +456,27 @@ fn errors_name_the_value_and_the_range() {
             .is_ok()
     );
 }
+
+/// Reflected directions are unit vectors to within 2ε in f32: |ωi|² − 1, computed exactly in
+/// f64 from the f32 components, stays within 4.5ε over a 1024² grid (measured 3.97ε). Without
+/// the length-preserving s = 2(ωo·m)/(m·m) and its Newton step, 2(ωo·m)m − ωo reached 10.8ε.
+#[test]
+fn reflections_are_unit_vectors_to_the_last_bits_f32() {
+    let wo = mc_core::glam::Vec3::new(0.6, 0.0, 0.8);
+    for alpha in [0.3f32, 1.0] {
+        let lobe = Ggx::<f32>::isotropic(alpha)
+            .unwrap()
+            .reflection(wo)
+            .unwrap();
+        let mut worst = 0.0f64;
+        for i in 0..1024 {
+            for j in 0..1024 {
+                let u = [(i as f32 + 0.5) / 1024.0, (j as f32 + 0.5) / 1024.0];
+                let w = lobe.sample(u);
+                let (x, y, z) = (f64::from(w.x()), f64::from(w.y()), f64::from(w.z()));
+                worst = worst.max((x * x + y * y + z * z - 1.0).abs() / f64::from(f32::EPSILON));
+            }
+        }
+        assert!(worst <= 4.5, "α = {alpha}: |ωi|² − 1 = {worst}ε");
+    }
+}

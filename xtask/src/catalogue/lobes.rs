@@ -164,6 +164,8 @@ pub fn mutants<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
 
 /// GGX visible normals' [`Warp2D`].
 pub const GGX_2D: Warp2D = warp_2d!(no_checked, ggx_stressed);
+/// GGX reflection's [`Warp2D`]: stress only, as for the visible normals it reflects through.
+pub const GGX_REFLECTION_2D: Warp2D = warp_2d!(no_checked, ggx_reflection_stressed);
 /// Beckmann visible normals' [`Warp2D`].
 pub const BECKMANN_2D: Warp2D = warp_2d!(beckmann_checked, beckmann_stressed);
 /// Henyey–Greenstein's [`Warp2D`].
@@ -281,6 +283,28 @@ fn ggx_stressed() -> Vec<Stressed> {
         infinite_pdf_allowed: nowhere,
         round_trip_region: away_from_edges,
         // No bound stated; the error grows toward u₀ → 1 (measured only).
+        round_trip_bound: f64::INFINITY,
+        consistency_limit: 0.0,
+        pole: false,
+    }]
+}
+
+fn ggx_reflection_stressed() -> Vec<Stressed> {
+    let r32 = Ggx::<f32>::isotropic(0.3)
+        .and_then(|g| g.reflection(unit::<f32>(0.6, 0.0, 0.8)))
+        .expect("valid roughness and direction");
+    let r64 = Ggx::<f64>::isotropic(0.3)
+        .and_then(|g| g.reflection(unit::<f64>(0.6, 0.0, 0.8)))
+        .expect("valid roughness and direction");
+    vec![Stressed {
+        name: "MicrofacetReflection<GgxVisibleNormals>(α = 0.3, ωo = (0.6, 0, 0.8))".into(),
+        // Reflected directions cover the whole sphere (those below the surface count in the
+        // density).
+        eval: direction(r32, r64, |_| true),
+        zero_pdf_allowed: nowhere,
+        infinite_pdf_allowed: nowhere,
+        round_trip_region: away_from_edges,
+        // The visible normals' round trip, which grows toward u₀ → 1 (measured only).
         round_trip_bound: f64::INFINITY,
         consistency_limit: 0.0,
         pole: false,

@@ -321,7 +321,8 @@ pub const ENTRIES: &[Entry] = &[
         ],
         lobes::ggx_reflection,
         lobes::ggx_reflection_cases,
-        no_warp: "f32 samples are up to 4.45ε off unit length (2(ωo·m)m − ωo, not renormalized), past both suites' unit-length checks: reported, not loosened"
+        warp: lobes::GGX_REFLECTION_2D,
+        no_warp: "stress only: the round trip is the visible normals' (no bound stated; it grows toward u₀ → 1)"
     ),
     entry!(
         "beckmann",

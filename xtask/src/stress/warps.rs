@@ -320,6 +320,6 @@ mod tests {
                 names.push(subject.name);
             }
         }
-        assert_eq!(names.len(), 18, "the stress suite's 2D subjects: {names:?}");
+        assert_eq!(names.len(), 19, "the stress suite's 2D subjects: {names:?}");
     }
 }
