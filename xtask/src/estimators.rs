@@ -690,7 +690,7 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
     // The RQMC t-interval over 8 replicates on heavy tails: known under-coverage. The replicate
     // means are right-skewed, each dominated by its one point in the extreme cell, and 8 of them
     // do not show the tail: no interval over 8 replicates reaches [0.93, 0.97] (bootstrap-t:
-    // 0.90–0.92, and 12% wider on eˣ). Kept as must-be-rejected rows, beside the configuration
+    // 0.89, and 10% wider on eˣ). Kept as must-be-rejected rows, beside the configuration
     // that is calibrated (128 replicates, bootstrap-t, below). x^(−1/2) has infinite variance:
     // no interval is calibrated at any number of replicates, and `rqmc-unstable-variance` shows
     // it flagged. The call payoff takes its uniforms in the open interval (OpenInterval), as an
@@ -748,7 +748,7 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
     }
     // The fix for finite-variance heavy tails: 128 replicates of 128 points and the bootstrap-t
     // interval, whose quantiles of the resampled t* reach into the tail the replicates show.
-    // On a smooth integrand it costs at most 10% of the t-interval's width (measured 0.3%).
+    // On a smooth integrand it costs at most 10% of the t-interval's width (measured 0.6–0.7%).
     for (name, params, truth, integrand, width_bound) in [
         (
             "rqmc-bootstrap-quarter-root",

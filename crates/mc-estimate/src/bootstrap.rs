@@ -26,12 +26,12 @@ pub const BOOTSTRAP_RESAMPLES: usize = 999;
 ///
 /// | integrand | 8 × 512, t | 8 × 512, bootstrap-t | 128 × 128, t | 128 × 128, bootstrap-t |
 /// |---|---|---|---|---|
-/// | x^(−1/4) | 0.846 | 0.898 | 0.938 | 0.942, 1.10× the t's width |
-/// | (e^Z − 1)⁺, Z = Φ⁻¹(u) | 0.857 | 0.894 | 0.924 | 0.932, 1.08× |
-/// | eˣ (smooth) | 0.941 | 0.956, 1.13× | 0.947 | 0.948, 1.004× |
-/// | x^(−1/2) (infinite variance) | 0.737 | 0.840 | 0.860 | 0.910 |
+/// | x^(−1/4) | 0.846 | 0.892 | 0.938 | 0.943, 1.10× the t's width |
+/// | (e^Z − 1)⁺, Z = Φ⁻¹(u) | 0.857 | 0.894 | 0.924 | 0.935, 1.08× |
+/// | eˣ (smooth) | 0.941 | 0.947, 1.10× | 0.947 | 0.950, 1.006× |
+/// | x^(−1/2) (infinite variance) | 0.737 | 0.825 | 0.860 | 0.905 |
 ///
-/// (Over other seed sets, 128 × 128 gives 0.913–0.938 for the t-interval and 0.933–0.947 for
+/// (Over other seed sets, 128 × 128 gives 0.913–0.938 for the t-interval and 0.933–0.945 for
 /// the bootstrap-t on the two finite-variance tails; `cargo xtask validate`'s rows hold the
 /// bootstrap-t's in [0.93, 0.97] in f32 and f64.)
 ///
@@ -39,7 +39,7 @@ pub const BOOTSTRAP_RESAMPLES: usize = 999;
 /// replicate mean do not show its tail, and no method can put in what the data do not hold
 /// (for a mean, no nonparametric interval is valid over all finite-variance laws; Bahadur and
 /// Savage 1956). With 128 replicates the bootstrap-t interval is calibrated on them, and on a
-/// smooth integrand it is within 1% of the t-interval's width. So: when
+/// smooth integrand it is within 1% of the t-interval's width (0.6–0.7%). So: when
 /// [`crate::ReplicatedEstimate::is_fragile`] says the t-interval cannot be relied on, take 128
 /// replicates (fewer points each, if the budget is fixed) and this interval.
 ///
