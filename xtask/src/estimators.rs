@@ -103,19 +103,10 @@ fn calibrate<F: Float>(
     let mean = sum / s;
     let spread = ((sum_squares - s * mean * mean).max(0.0) / (s - 1.0)).sqrt();
     let coverage = covered as f64 / s;
-    let coverage_sigma = (0.95 * 0.05 / s).sqrt();
     let ratio = (sum_standard_error / s) / spread;
     let log_ratio_sigma = 1.0 / (2.0 * (s - 1.0)).sqrt();
     let mut rows = vec![
-        row(
-            name,
-            params,
-            F::NAME,
-            "95% interval coverage ∈ [0.93, 0.97]".into(),
-            seeds as usize,
-            coverage,
-            band_p_value(coverage, 0.93, 0.97, coverage_sigma),
-        ),
+        coverage_row::<F>(name, params, coverage, seeds),
         row(
             name,
             params,
@@ -134,17 +125,36 @@ fn calibrate<F: Float>(
         } else {
             z
         };
-        rows.push(row(
-            name,
-            params,
-            F::NAME,
-            "unbiasedness z-score".into(),
-            seeds as usize,
-            z,
-            2.0 * upper_tail(z.abs()),
-        ));
+        rows.push(z_score_row::<F>(name, params, z, seeds));
     }
     rows
+}
+
+/// The coverage row: H₀ coverage in [0.93, 0.97], the one-sided binomial (normal) tail beyond
+/// the nearer edge.
+fn coverage_row<F: Float>(name: &str, params: &str, coverage: f64, seeds: u64) -> Row {
+    row(
+        name,
+        params,
+        F::NAME,
+        "95% interval coverage ∈ [0.93, 0.97]".into(),
+        seeds as usize,
+        coverage,
+        band_p_value(coverage, 0.93, 0.97, (0.95 * 0.05 / seeds as f64).sqrt()),
+    )
+}
+
+/// The unbiasedness row: H₀ z = 0, two-sided normal.
+fn z_score_row<F: Float>(name: &str, params: &str, z: f64, seeds: u64) -> Row {
+    row(
+        name,
+        params,
+        F::NAME,
+        "unbiasedness z-score".into(),
+        seeds as usize,
+        z,
+        2.0 * upper_tail(z.abs()),
+    )
 }
 
 /// The rows of a configuration whose interval is not value ± t·σ̂ (the bootstrap-t), from
@@ -182,24 +192,8 @@ fn calibrate_interval<F: Float>(
     let spread = ((sum_squares - s * mean * mean).max(0.0) / (s - 1.0)).sqrt();
     let z = (mean - truth) / (spread / s.sqrt());
     let mut rows = vec![
-        row(
-            name,
-            params,
-            F::NAME,
-            "95% interval coverage ∈ [0.93, 0.97]".into(),
-            seeds as usize,
-            coverage,
-            band_p_value(coverage, 0.93, 0.97, (0.95 * 0.05 / s).sqrt()),
-        ),
-        row(
-            name,
-            params,
-            F::NAME,
-            "unbiasedness z-score".into(),
-            seeds as usize,
-            z,
-            2.0 * upper_tail(z.abs()),
-        ),
+        coverage_row::<F>(name, params, coverage, seeds),
+        z_score_row::<F>(name, params, z, seeds),
     ];
     if let Some(bound) = max_width_ratio {
         let ratio = ratio_sum / s;
