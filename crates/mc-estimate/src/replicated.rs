@@ -17,7 +17,10 @@ use crate::{Accumulator, Estimate, EstimateError, Estimator, NonFinitePolicy};
 /// `samples_per_replicate` points each, and treats the R replicate means as i.i.d.:
 /// the value is their mean, the error a Student-t interval on R − 1 degrees of freedom.
 /// This is the error bar that stays honest for QMC, where points within one replicate are
-/// not independent. Zero replicates or zero points give the estimate of 0 samples (value 0,
+/// not independent, as long as the replicate means are near normal: on an integrand unbounded
+/// at the cube's edge, 8 replicates' t-interval covers only 85–87% of the time.
+/// [`replicated_with_diagnostics`] says when an interval is fragile, and `replicated_with_means`
+/// gives the bootstrap-t interval that holds there over 128 replicates. Zero replicates or zero points give the estimate of 0 samples (value 0,
 /// variance +∞, [`Estimate::is_trustworthy`] false), as `estimate(source, 0)` does everywhere.
 ///
 /// ```
