@@ -1,7 +1,7 @@
 //! Samplers with closed-form inverse CDFs: [`Exponential`], [`TruncatedExponential`],
-//! [`Linear`] and [`Tent`]. None allocates.
+//! [`PowerLaw`], [`Linear`] and [`Tent`]. None allocates.
 //!
-//! (Over 600 lines: four closed-form samplers in one layout, sharing the math helpers; about 150
+//! (Over 800 lines: five closed-form samplers in one layout, sharing the math helpers; about 150
 //! lines each with their docs.)
 
 use mc_core::{Float, Sampler, kernels};
@@ -353,6 +353,251 @@ impl<F: Float> ContinuousSampler<F> for TruncatedExponential<F> {
     #[inline]
     fn support(&self) -> (F, F) {
         (F::ZERO, self.max_f)
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+/// How [`PowerLaw`] evaluates `u^(1/a)`, `x^a` and `a·x^(a−1)`: exactly for the three exponents
+/// with a correctly rounded form, else through the logarithm and the exponential.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum PowerForm {
+    /// `a = 1`: `x = u`, the uniform.
+    Uniform,
+    /// `a = ½`: `x = u·u`, `P(x) = √x`.
+    Square,
+    /// `a = 2`: `x = √u`, `P(x) = x·x`.
+    SquareRoot,
+    /// Any other `a`: `x = exp(ln u / a)`, `P(x) = exp(a·ln x)`.
+    General,
+}
+
+/// The power-law distribution of exponent `a > 0` on `[0, 1]`, Beta(a, 1): importance sampling
+/// of integrands with an integrable singularity at 0.
+///
+/// - pdf `p(x) = a·x^(a−1)` for `0 ≤ x ≤ 1` (length measure), 0 outside: `+∞` at 0 for
+///   `a < 1`, 0 at 0 for `a > 1`, 1 everywhere for `a = 1`; samples stay in `[0, 1)`, but the
+///   density is `a` at 1, as for [`Linear`], so that a point rounded to 1 keeps its density;
+/// - cdf `P(x) = x^a`;
+/// - sample `x = u^(1/a) = exp(ln u / a)` by [`kernels::ln`] and [`kernels::exp`], evaluated in
+///   f64 and rounded once to `F`; exactly (one rounding) `x = u` for `a = 1`, `x = u·u` for
+///   `a = ½` and `x = √u` for `a = 2`;
+/// - invert `u = x^a`, clamped below 1.
+///
+/// With `a = ½`, `f(x) = x^(−½)·g(x)` has `f/p = 2·g(x)`: bounded weights and finite variance,
+/// where uniform sampling of `x^(−½)` has infinite variance.
+///
+/// Samples are clamped to `[lowest, 1 − ulp]` ([`PowerLaw::lowest_sample`]): `lowest` is 0
+/// for `a = 1`, otherwise the smallest `x` of finite positive density: the smallest positive
+/// subnormal for every accepted `a < 1`, and for `a > 1` where `a·x^(a−1)` stops underflowing
+/// (`1.5·10⁻²³` at `a = 3`, 0.895 at `a = 10³` in f32). So `u = 0` returns 0 only for `a = 1`,
+/// and no sample has a density of 0 or `+∞`. At the top, `u^(1/a)` rounds to 1 for `u` near 1
+/// once `a > 2`; those samples are the largest value below 1, `1 − 2⁻²⁴` or `1 − 2⁻⁵³`. No
+/// output is NaN, infinite or outside `[0, 1)`.
+///
+/// Valid exponents (measured): those with less than ε of the mass (2⁻²³ in f32, 2⁻⁵² in f64)
+/// below `lowest`, `a ≥` about 0.1544 in f32 and 0.0484 in f64 (at `a = 10⁻³` 91% of the mass
+/// lies below the smallest positive f32, and 49% below the smallest positive f64, so no uniform
+/// could reach it), up to `a ≤ 1/ε` (2²³ ≈ 8.4·10⁶ in f32, 2⁵² ≈ 4.5·10¹⁵ in f64): beyond it
+/// the density changes by more than a factor e from one float to the next below 1 (at
+/// `a = 3.5·10⁸` in f32, `P` jumps from `e⁻²⁰·⁶` to 1 across the last ulp), so the samples
+/// would pile onto a few floats and no round-trip bound would hold.
+///
+/// Accuracy (measured): the f32 sample is within 1 ulp of the correctly rounded `u^(1/a)`, and
+/// equal to it (0 ulps from the f64 `powf` reference) at every `u = k·2⁻²⁴` for twelve
+/// exponents from 0.1544 to 8·10⁶ (`tests/power_law_lattice.rs`). In f64 the rounding of `ln u / a` is amplified by
+/// `|ln x|`: the relative error is about `1.5·|ln x|` ulps (measured against 200-bit values
+/// at 3000 uniforms per exponent: 0.65 ulp at `a = 10³`, 31 at `a = 3` near `x = 4·10⁻¹⁷`,
+/// 373 at `a = 0.3` near `x = 4·10⁻¹¹⁵`); it is one rounding for `a ∈ {½, 1, 2}`. The round trip is not affected:
+/// `P = x^a` has `a` times the relative error of `x`, about `1.5·|ln u|` ulps of `u`, at most
+/// 0.55ε absolute.
+///
+/// ```
+/// use mc_core::{Float, Sampler};
+/// use mc_inversion::{ContinuousSampler, PowerLaw};
+/// let singular = PowerLaw::<f32>::new(0.5)?; // p(x) = 1/(2√x)
+/// assert_eq!(singular.sample(0.5), 0.25);
+/// assert_eq!(singular.pdf(0.25), 1.0);
+/// assert_eq!(singular.cdf(0.25), 0.5);
+/// assert!(singular.sample(0.0) > 0.0 && singular.pdf(singular.sample(0.0)).is_finite());
+/// let steep = PowerLaw::<f32>::new(1e3)?;
+/// assert!(steep.sample(f32::ONE_MINUS_EPSILON) < 1.0);
+/// # Ok::<(), mc_inversion::InversionError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PowerLaw<F: Float> {
+    exponent: F,
+    /// a in f64.
+    exponent64: f64,
+    form: PowerForm,
+    lowest: F,
+}
+
+impl<F: Float> PowerLaw<F> {
+    /// The power law of exponent `exponent` (a): density `a·x^(a−1)` on `[0, 1]`.
+    ///
+    /// # Errors
+    /// [`InversionError::InvalidParameter`] (`"exponent"`) if it is NaN, ≤ 0 or infinite; so
+    /// small that ε or more of the mass lies below the smallest positive sample (`a <` about
+    /// 0.1544 in f32, 0.0484 in f64); or above `1/ε` (2²³ ≈ 8.4·10⁶ in f32, 2⁵² ≈ 4.5·10¹⁵ in
+    /// f64), where the density changes by more than a factor e between adjacent floats below 1
+    /// and the samples crowd into a few of them.
+    pub fn new(exponent: F) -> Result<Self, InversionError> {
+        let exponent64 = check_finite_positive("exponent", exponent)?;
+        let form = if exponent64 == 1.0 {
+            PowerForm::Uniform
+        } else if exponent64 == 0.5 {
+            PowerForm::Square
+        } else if exponent64 == 2.0 {
+            PowerForm::SquareRoot
+        } else {
+            PowerForm::General
+        };
+        let candidate = Self {
+            exponent,
+            exponent64,
+            form,
+            lowest: F::ZERO,
+        };
+        // The density does not depend on `lowest`.
+        let usable = |x: F| {
+            let density = candidate.pdf(x);
+            density > F::ZERO && density.is_finite()
+        };
+        let top = F::ONE_MINUS_EPSILON;
+        let lowest = if usable(F::ZERO) {
+            F::ZERO
+        } else {
+            math::bisect(top, F::ZERO, usable)
+        };
+        // Over one ulp of x (at most ε·x) ln p changes by (a − 1)·ε at most: for a ≤ 1/ε the
+        // density changes by less than a factor e between adjacent samples, so rounding a
+        // sample moves P(x) by the p(x)·ulp(x) of the round-trip bound.
+        let smooth = exponent64 <= 1.0 / F::epsilon().into_f64();
+        if !(smooth && usable(top) && usable(lowest) && candidate.cdf(lowest) <= F::epsilon()) {
+            return Err(InversionError::InvalidParameter {
+                name: "exponent",
+                value: exponent64,
+                requirement: if F::MANTISSA_DIGITS <= 24 {
+                    "must be finite, ≥ about 0.1544 (less than ε of the mass below the smallest positive f32) and ≤ 1/ε = 2²³ (the density changing by less than a factor e per ulp)"
+                } else {
+                    "must be finite, ≥ about 0.0484 (less than ε of the mass below the smallest positive f64) and ≤ 1/ε = 2⁵² (the density changing by less than a factor e per ulp)"
+                },
+            });
+        }
+        Ok(Self {
+            lowest,
+            ..candidate
+        })
+    }
+
+    /// a.
+    #[inline]
+    pub fn exponent(&self) -> F {
+        self.exponent
+    }
+
+    /// The mean, `a/(a + 1)`.
+    #[inline]
+    pub fn mean(&self) -> F {
+        F::from_f64(self.exponent64 / (self.exponent64 + 1.0))
+    }
+
+    /// The smallest value [`Sampler::sample`] returns, `sample(0)`: 0 for `a = 1`, else the
+    /// smallest `x > 0` of finite positive density.
+    #[inline]
+    pub fn lowest_sample(&self) -> F {
+        self.lowest
+    }
+
+    /// `x^a` for `0 ≤ x < 1`, in f64.
+    #[inline]
+    fn power(&self, x: f64) -> f64 {
+        match self.form {
+            PowerForm::Uniform => x,
+            PowerForm::Square => math::sqrt(x),
+            PowerForm::SquareRoot => x * x,
+            PowerForm::General => math::exp(self.exponent64 * kernels::ln_f64(x)),
+        }
+    }
+}
+
+impl<F: Float> Sampler<F> for PowerLaw<F> {
+    type Uniform = F;
+    type Point = F;
+
+    #[inline]
+    fn sample(&self, u: F) -> F {
+        mc_core::debug_assert_canonical!(u);
+        let x = match self.form {
+            PowerForm::Uniform => u,
+            // One rounding each: u·u of two f32 is exact in f64, √ is correctly rounded.
+            PowerForm::Square => F::from_f64(u.into_f64() * u.into_f64()),
+            PowerForm::SquareRoot => kernels::sqrt(u),
+            PowerForm::General => {
+                F::from_f64(math::exp(kernels::ln_f64(u.into_f64()) / self.exponent64))
+            }
+        };
+        if x < self.lowest {
+            self.lowest
+        } else if x > F::ONE_MINUS_EPSILON {
+            F::ONE_MINUS_EPSILON
+        } else {
+            x
+        }
+    }
+
+    #[inline]
+    fn pdf(&self, x: F) -> F {
+        let x = x.into_f64();
+        if !(0.0..=1.0).contains(&x) {
+            return F::ZERO;
+        }
+        let density = match self.form {
+            PowerForm::Uniform => 1.0,
+            PowerForm::Square => 0.5 / math::sqrt(x),
+            PowerForm::SquareRoot => 2.0 * x,
+            PowerForm::General => {
+                self.exponent64 * math::exp((self.exponent64 - 1.0) * kernels::ln_f64(x))
+            }
+        };
+        F::from_f64(density)
+    }
+
+    #[inline]
+    fn invert(&self, x: F) -> F {
+        self.cdf(x).clamp_below_one()
+    }
+}
+
+mc_core::sampler_methods! {
+    impl[F: Float] Sampler<F> for PowerLaw<F> {
+        uniform: F,
+        point: F,
+        measure: "length",
+        continuous: crate::ContinuousSampler<F>,
+    }
+}
+
+impl<F: Float> ContinuousSampler<F> for PowerLaw<F> {
+    #[inline]
+    fn cdf(&self, x: F) -> F {
+        let x = x.into_f64();
+        if x.is_nan() {
+            F::nan()
+        } else if x <= 0.0 {
+            F::ZERO
+        } else if x >= 1.0 {
+            F::ONE
+        } else {
+            F::from_f64(clamp(self.power(x), 0.0, 1.0))
+        }
+    }
+
+    /// `(0, 1)`: every sample is in `[lowest_sample, 1 − ulp]`.
+    #[inline]
+    fn support(&self) -> (F, F) {
+        (F::ZERO, F::ONE)
     }
 }
 

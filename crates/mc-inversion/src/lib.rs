@@ -5,6 +5,7 @@
 //! |---|---|---|---|
 //! | [`Exponential`] (rate λ) | `[0, ∞)` | length | no |
 //! | [`TruncatedExponential`] (rate λ ≥ 0, max) | `[0, max]` | length | no |
+//! | [`PowerLaw`] (exponent a > 0), Beta(a, 1) | `[0, 1]` | length | no |
 //! | [`Linear`] (a, b) | `[0, 1]` | length | no |
 //! | [`Tent`] (radius) | `[−r, r]` | length | no |
 //! | [`Bilinear`] (four corners) | `[0, 1]²` | area | no |
@@ -57,6 +58,7 @@
 //! |---|---|---|---|---|---|
 //! | [`Exponential`] | ≤ 1 ulp at λ = 1 (every lattice point), ≤ 2 ulps other λ | 0.42 / 0.5 ε | 0.42 / 0.5 ε | 2 | 0 / 0 |
 //! | [`TruncatedExponential`] (λ = 0 … 50) | 0 ulps | 0.30 / 0.5 ε | 0.77 / 1.0 ε | 2 | 0 / 0 |
+//! | [`PowerLaw`] (a = 0.2 … 10⁵)⁴ | 0 ulps from the correctly rounded `u^(1/a)` (every lattice point) | 0.53 / 1.5 ε (a ≤ 3.7), 1.00 at a ≥ 10³ | 0.58 / 1.5 ε (a ≤ 3.7), 1.00 at a ≥ 10³ | 2 | 0 / 0 |
 //! | [`Linear`] | ≤ 1 ulp | 0.30 / 0.5 ε | 1.58 / 3.0 ε | 2 | 0 / 0 |
 //! | [`Tent`] | ≤ 1 ulp | 0.11 / 0.12 ε | 1.00 / 1.0 ε | 2 | 0 / 0 |
 //! | [`PiecewiseConstant1D`] | ≤ 1 ulp | 0.70 / 3.5 ε | 1.17 / 3.0 ε | 4 | 0 / 0 |
@@ -76,6 +78,11 @@
 //!   counted.
 //! - ² Raw 3.6·10³ ε on `[10⁴, 10⁴ + 3]`, all of it the `p(x)·ulp(x)` of rounding `x`.
 //! - ³ Over pairs `(u, u⁺)` of the test grid, not all 2²⁴.
+//! - ⁴ The f32 sample against `powf` in f64 over all 2²⁴ lattice points for a = 0.1544 … 8·10⁶
+//!   (`tests/power_law_lattice.rs`), not against the f64 sampler, whose smallest sample (where
+//!   the density stops being finite and positive) differs. For a ≥ 10³ the raw round trip is
+//!   the `p(x)·ulp(x)` of rounding `x` (499.5 ε at a = 10³): the density is a·e^(−a(1−x))
+//!   on the last floats below 1.
 //!
 //! The linear roots are written so that every rounded step is monotone in `u`: on an
 //! increasing density the root is divided through by `r`, `t = (a + b)/(a/r + √((a²/r + b² −
@@ -137,7 +144,7 @@ mod table;
 #[cfg(feature = "rand")]
 pub mod distr;
 
-pub use analytic::{Exponential, Linear, Tent, TruncatedExponential};
+pub use analytic::{Exponential, Linear, PowerLaw, Tent, TruncatedExponential};
 pub use bilinear::Bilinear;
 pub use error::InversionError;
 pub use logistic::{Logistic, TrimmedLogistic};

@@ -12,7 +12,7 @@
 use mc_inversion::{
     AliasTable, Bilinear, ConditionalBilinear2D, Exponential, IrregularPiecewiseLinear1D, Linear,
     LogNormal, Logistic, Normal, PiecewiseBilinear2D, PiecewiseConstant1D, PiecewiseConstant2D,
-    PiecewiseLinear1D, StandardNormal, Tent, TrimmedLogistic, TruncatedExponential,
+    PiecewiseLinear1D, PowerLaw, StandardNormal, Tent, TrimmedLogistic, TruncatedExponential,
 };
 
 #[macro_use]
@@ -69,6 +69,8 @@ macro_rules! analytic {
             $f,
             $values
         );
+        continuous_same_as_trait!(PowerLaw::<$f>::new(0.5).unwrap(), $f, $values);
+        continuous_same_as_trait!(PowerLaw::<$f>::new(3.7).unwrap(), $f, $values);
         continuous_same_as_trait!(Linear::<$f>::new(0.0, 1.0).unwrap(), $f, $values);
         continuous_same_as_trait!(Tent::<$f>::new(2.0).unwrap(), $f, $values);
         continuous_same_as_trait!(Normal::<$f>::new(1.0, 0.5).unwrap(), $f, $values);

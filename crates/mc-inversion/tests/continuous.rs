@@ -10,7 +10,7 @@ mod common;
 
 use mc_core::Float;
 use mc_inversion::{
-    ContinuousSampler, Exponential, Linear, PiecewiseLinear1D, Tent, TruncatedExponential,
+    ContinuousSampler, Exponential, Linear, PiecewiseLinear1D, PowerLaw, Tent, TruncatedExponential,
 };
 use proptest::prelude::*;
 
@@ -45,6 +45,45 @@ fn known_answers<F: Float>() {
     let median = -(1.0 - (1.0 - (-1.0f64).exp()) / 2.0).ln();
     assert!(close(t.sample(F::HALF), median, tol));
     assert!(close(t.pdf(F::ZERO), 1.0 / (1.0 - (-1.0f64).exp()), tol));
+
+    // The exact forms: a = ½ is x = u², a = 2 is x = √u, a = 1 is x = u.
+    let root = PowerLaw::<F>::new(F::HALF).unwrap();
+    assert_eq!(root.sample(F::from_f64(0.375)), F::from_f64(0.140625));
+    assert_eq!(root.pdf(F::from_f64(0.25)), F::ONE);
+    assert_eq!(root.cdf(F::from_f64(0.140625)), F::from_f64(0.375));
+    // u = 0 is kept off x = 0, where the density is +∞.
+    assert_eq!(root.pdf(F::ZERO), F::infinity());
+    assert_eq!(root.sample(F::ZERO), F::ZERO.next_up());
+    assert!(root.pdf(root.sample(F::ZERO)).is_finite());
+    let square = PowerLaw::<F>::new(F::TWO).unwrap();
+    assert_eq!(square.sample(F::from_f64(0.25)), F::HALF);
+    assert_eq!(square.pdf(F::ZERO), F::ZERO);
+    assert!(square.sample(F::ZERO) > F::ZERO);
+    assert!(close(square.mean(), 2.0 / 3.0, tol));
+    let uniform = PowerLaw::<F>::new(F::ONE).unwrap();
+    assert_eq!(uniform.sample(F::ZERO), F::ZERO);
+    assert_eq!(uniform.sample(F::from_f64(0.3)), F::from_f64(0.3));
+    assert_eq!(uniform.pdf(F::ZERO), F::ONE);
+    let cube = PowerLaw::<F>::new(F::from_f64(3.0)).unwrap();
+    assert!(close(cube.sample(F::from_f64(0.125)), 0.5, tol));
+    assert!(close(cube.pdf(F::HALF), 0.75, tol));
+    assert_eq!(cube.exponent(), F::from_f64(3.0));
+    // The largest sample stays below 1 where u^(1/a) rounds to 1.
+    for exponent in [0.1544, 0.2, 1.0, 2.0, 1e3, 1e6, 8e6] {
+        let steep = PowerLaw::<F>::new(F::from_f64(exponent)).unwrap();
+        let top = steep.sample(F::ONE_MINUS_EPSILON);
+        assert!(
+            top < F::ONE && steep.pdf(top) > F::ZERO,
+            "a = {exponent}: {top:e}"
+        );
+        assert!(steep.sample(F::ZERO) >= F::ZERO);
+    }
+    assert_eq!(
+        PowerLaw::<F>::new(F::from_f64(1e3))
+            .unwrap()
+            .sample(F::ONE_MINUS_EPSILON),
+        F::ONE_MINUS_EPSILON
+    );
 
     let l = Linear::<F>::new(F::ZERO, F::ONE).unwrap();
     assert!(close(l.sample(F::from_f64(0.25)), 0.5, tol));
@@ -150,6 +189,12 @@ proptest! {
     fn exponential_properties(rate in 1e-6f64..1e6, u1 in uniform::<f64>(), u2 in uniform::<f64>()) {
         check_pair(&Exponential::<f64>::new(rate).unwrap(), u1, u2, 2.0)?;
         check_pair(&Exponential::<f32>::new(rate as f32).unwrap(), u1 as f32, u2 as f32, 2.0)?;
+    }
+
+    #[test]
+    fn power_law_properties(exponent in prop_oneof![0.1544f64..1.0, 1.0f64..10.0, 10.0f64..8e6], u1 in uniform::<f64>(), u2 in uniform::<f64>()) {
+        check_pair(&PowerLaw::<f64>::new(exponent).unwrap(), u1, u2, 2.0)?;
+        check_pair(&PowerLaw::<f32>::new(exponent as f32).unwrap(), u1 as f32, u2 as f32, 2.0)?;
     }
 
     #[test]

@@ -3,7 +3,8 @@
 use mc_inversion::{
     AliasTable, Bilinear, ConditionalBilinear2D, Exponential, InversionError,
     IrregularPiecewiseLinear1D, Linear, PiecewiseBilinear2D, PiecewiseConstant1D,
-    PiecewiseConstant2D, PiecewiseLinear1D, Tent, TruncatedExponential, WeightedReservoir,
+    PiecewiseConstant2D, PiecewiseLinear1D, PowerLaw, Tent, TruncatedExponential,
+    WeightedReservoir,
 };
 
 /// An `InvalidParameter` to compare with: [`assert_error`] compares these by name and value only
@@ -320,6 +321,38 @@ fn invalid_parameter_names_the_parameter() {
         Exponential::<f32>::new(1e-38),
         parameter("rate", 1e-38f32 as f64),
     );
+    assert_error(PowerLaw::<f32>::new(0.0), parameter("exponent", 0.0));
+    assert_error(PowerLaw::<f64>::new(-0.5), parameter("exponent", -0.5));
+    assert_error(
+        PowerLaw::<f64>::new(f64::INFINITY),
+        parameter("exponent", f64::INFINITY),
+    );
+    assert_error(
+        PowerLaw::<f32>::new(f32::NAN),
+        parameter("exponent", f64::NAN),
+    );
+    // So small that ε or more of the mass lies below the smallest positive value: 91% in f32
+    // and 49% in f64 at a = 10⁻³.
+    assert_error(
+        PowerLaw::<f32>::new(1e-3),
+        parameter("exponent", 1e-3f32 as f64),
+    );
+    assert_error(
+        PowerLaw::<f32>::new(0.154),
+        parameter("exponent", 0.154f32 as f64),
+    );
+    assert!(PowerLaw::<f32>::new(0.1544).is_ok());
+    assert_error(PowerLaw::<f64>::new(1e-3), parameter("exponent", 1e-3));
+    assert_error(PowerLaw::<f64>::new(0.0484), parameter("exponent", 0.0484));
+    assert!(PowerLaw::<f64>::new(0.0485).is_ok());
+    // Above 1/ε, where the density changes by more than a factor e from one float to the next.
+    assert_error(
+        PowerLaw::<f32>::new(8_388_609.0),
+        parameter("exponent", 8_388_609.0),
+    );
+    assert!(PowerLaw::<f32>::new(8_388_608.0).is_ok());
+    assert_error(PowerLaw::<f64>::new(4.6e15), parameter("exponent", 4.6e15));
+    assert!(PowerLaw::<f64>::new(4.5e15).is_ok());
     assert_error(
         TruncatedExponential::<f64>::new(-1.0, 1.0),
         parameter("rate", -1.0),
@@ -443,6 +476,11 @@ fn integral_not_representable() {
 fn messages_are_readable() {
     let rate = Exponential::<f64>::new(-2.0).unwrap_err().to_string();
     assert_eq!(rate, "`rate` = -2: must be finite and > 0");
+    let exponent = PowerLaw::<f32>::new(0.125).unwrap_err().to_string();
+    assert_eq!(
+        exponent,
+        "`exponent` = 0.125: must be finite, ≥ about 0.1544 (less than ε of the mass below the smallest positive f32) and ≤ 1/ε = 2²³ (the density changing by less than a factor e per ulp)"
+    );
     let one = PiecewiseLinear1D::<f32>::new(&[1.0], 0.0, 1.0)
         .unwrap_err()
         .to_string();

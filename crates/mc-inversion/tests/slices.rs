@@ -5,7 +5,7 @@
 use mc_core::{Float, Sampler, SliceLengthMismatch, Vector2};
 use mc_inversion::{
     AliasTable, Exponential, Linear, PiecewiseConstant1D, PiecewiseConstant2D, PiecewiseLinear1D,
-    Tent, TruncatedExponential,
+    PowerLaw, Tent, TruncatedExponential,
 };
 
 /// 4096 uniforms on a lattice, then the edges and the neighbours of ½.
@@ -66,6 +66,13 @@ fn every_sampler<F: Float>() {
         check_scalar(
             "TruncatedExponential",
             &TruncatedExponential::<F>::new(f(rate), f(max)).unwrap(),
+            float_bits::<F>,
+        );
+    }
+    for exponent in [0.2, 0.5, 1.0, 2.0, 3.7, 1e3] {
+        check_scalar(
+            "PowerLaw",
+            &PowerLaw::<F>::new(f(exponent)).unwrap(),
             float_bits::<F>,
         );
     }

@@ -69,7 +69,7 @@ fn every_continuous_sampler_is_checked() {
             assert!(!checked.is_empty(), "{}: no checked parameters", entry.name);
         }
     }
-    assert_eq!(continuous_1d().count(), 11);
+    assert_eq!(continuous_1d().count(), 12);
 }
 
 fn grid_invariants<F: CliFloat>() {
@@ -119,14 +119,22 @@ fn pdf_integrates_to_one<F: CliFloat>() {
         let (lo, _) = s.support();
         let zero = s.invert(F::ZERO); // exercises invert at the edge
         assert!(zero == F::ZERO || zero.is_finite());
-        let integral = if lo.is_finite() && s.pdf(lo) > F::ZERO {
+        let integral = if lo.is_finite() && s.pdf(lo) == F::infinity() {
+            // An integrable singularity at the start (the power law below a = 1), which the
+            // midpoint rule resolves only as O(h^a): from the median, starting at its cdf.
+            let start = s.sample(F::HALF);
+            let (_, hi) = s.support();
+            s.cdf(start).into_f64() + integrate_from(&case, start.into_f64(), hi.into_f64())
+        } else if lo.is_finite() && s.pdf(lo) > F::ZERO {
             // 60 means past the start covers all but e⁻⁶⁰ of an exponential.
             let upper = lo.into_f64() + 60.0 / s.pdf(lo).into_f64();
             integrate_pdf(s, upper)
         } else {
             // A density that starts at 0 or has no start (the normal family): from the
             // smallest to the largest sample, beyond which lies less than 2⁻²⁴ of the mass.
-            let lower = if lo.is_finite() {
+            // (A density that is 0 at the start may keep its samples far from it: the power
+            // law of a = 10³ starts at 0.895 in f32.)
+            let lower = if lo.is_finite() && s.pdf(lo) > F::ZERO {
                 lo.into_f64()
             } else {
                 s.sample(F::ZERO).into_f64()
@@ -167,8 +175,17 @@ fn cdf_is_integral_of_pdf<F: CliFloat>() {
         } else {
             s.sample(F::from_f64(0.9))
         };
-        // Unbounded below: from the 10% quantile, the integral starting at its cdf.
-        let (start, mut integral) = if lo.is_finite() {
+        // Unbounded below: from the 10% quantile, the integral starting at its cdf. An
+        // integrable singularity at the start (the power law below a = 1): from the median.
+        // A density of 0 at the start: from the smallest sample (the power law of a = 10³
+        // starts at 0.895 in f32).
+        let (start, mut integral) = if lo.is_finite() && s.pdf(lo) == F::infinity() {
+            let start = s.sample(F::HALF);
+            (start, s.cdf(start).into_f64())
+        } else if lo.is_finite() && s.pdf(lo) == F::ZERO {
+            let start = s.sample(F::ZERO);
+            (start, s.cdf(start).into_f64())
+        } else if lo.is_finite() {
             (lo, 0.0)
         } else {
             let start = s.sample(F::from_f64(0.1));

@@ -9,7 +9,7 @@ use crate::registry::{Built, CliFloat, Params, continuous, count, list, scalar, 
 use crate::suite::{Sizes, case, own_cdf};
 use mc_inversion::{
     AliasTable, DiscreteSampler, Exponential, Linear, PiecewiseConstant1D, PiecewiseConstant2D,
-    PiecewiseLinear1D, Tent, TruncatedExponential,
+    PiecewiseLinear1D, PowerLaw, Tent, TruncatedExponential,
 };
 use mc_validate::Domain;
 use mc_validate::erased::DynSampler;
@@ -44,6 +44,40 @@ pub fn exponential_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
     let (mut slow, b) = case::<F>("exponential", &[("rate", "1e-3")]);
     slow.checks.push((own_cdf(&b), s.ks));
     vec![c, slow]
+}
+
+pub fn power_law<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
+    let e = error("power-law");
+    Ok(continuous(
+        PowerLaw::new(scalar::<F>(p, "exponent")?).map_err(|x| e(&x))?,
+    ))
+}
+
+pub fn power_law_cases<F: CliFloat>(s: Sizes) -> Vec<Case<F>> {
+    let (mut c, b) = case::<F>("power-law", &[("exponent", "0.5")]);
+    c.checks.push((own_cdf(&b), s.ks));
+    // Beta(a, 1) is the power law of exponent a.
+    let beta = statrs::distribution::Beta::new(0.5, 1.0).unwrap_or_else(|e| unreachable!("{e}"));
+    c.checks.push((
+        Check::Ks {
+            label: "statrs Beta(0.5, 1)".into(),
+            cdf: Arc::new(move |x: F| beta.cdf(x.into_f64())),
+        },
+        s.ks,
+    ));
+    c.second_level.push((0, s.seeds, s.per_seed));
+    let (mut steep, b) = case::<F>("power-law", &[("exponent", "3.7")]);
+    steep.checks.push((own_cdf(&b), s.ks));
+    let beta = statrs::distribution::Beta::new(f64::from(3.7f32), 1.0)
+        .unwrap_or_else(|e| unreachable!("{e}"));
+    steep.checks.push((
+        Check::Ks {
+            label: "statrs Beta(3.7, 1)".into(),
+            cdf: Arc::new(move |x: F| beta.cdf(x.into_f64())),
+        },
+        s.ks,
+    ));
+    vec![c, steep]
 }
 
 pub fn truncated_exponential<F: CliFloat>(p: &Params, _: u64) -> Result<Built<F>, String> {
@@ -325,6 +359,48 @@ pub const EXPONENTIAL_1D: Continuous1D = Continuous1D {
                 &[("rate", "3.7")],
                 true,
                 references::exponential,
+            ),
+        ]
+    },
+    ulp_limit: 1,
+};
+
+/// The power law's generic checks and sweep: the exact forms (½, 1, 2), the general one on both
+/// sides of 1, and the extremes of the accepted range.
+pub const POWER_LAW_1D: Continuous1D = Continuous1D {
+    round_trip_bound: 2.0,
+    checked: &[
+        &[("exponent", "0.5")],
+        &[("exponent", "1")],
+        &[("exponent", "2")],
+        &[("exponent", "0.2")],
+        &[("exponent", "0.7")],
+        &[("exponent", "3.7")],
+        &[("exponent", "1e3")],
+        // Not the largest accepted, 2²³: there f32 holds the density on about 250 floats below
+        // 1, and the midpoint rule of the integral checks errs by 1% on that grid.
+        &[("exponent", "1e5")],
+    ],
+    swept: || {
+        vec![
+            Swept::new(
+                "PowerLaw(0.5)",
+                &[("exponent", "0.5")],
+                false,
+                references::power_law,
+            ),
+            // The general form, ln u / a and exp in f64, rounded once.
+            Swept::new(
+                "PowerLaw(3.7) (sampled)",
+                &[("exponent", "3.7")],
+                true,
+                references::power_law,
+            ),
+            Swept::new(
+                "PowerLaw(0.2) (sampled)",
+                &[("exponent", "0.2")],
+                true,
+                references::power_law,
             ),
         ]
     },

@@ -119,6 +119,13 @@ pub const ENTRIES: &[Entry] = &[
         continuous: inversion::EXPONENTIAL_1D
     ),
     entry!(
+        "power-law",
+        [required("exponent", "")],
+        inversion::power_law,
+        inversion::power_law_cases,
+        continuous: inversion::POWER_LAW_1D
+    ),
+    entry!(
         "truncated-exponential",
         [required("rate", ""), required("max", "")],
         inversion::truncated_exponential,

@@ -112,6 +112,25 @@ pub fn exponential(params: &Params) -> Result<Reference, String> {
     Ok(Box::new(move |u| -(-u).ln_1p() / rate))
 }
 
+/// `x = u^(1/a)` by `powf`, clamped as the sampler documents to the largest f32 below 1 and
+/// to its smallest sample: 0 for `a = 1`; for `a < 1` the smallest positive f32 (whose
+/// density `a·x^(a−1)` is finite for every accepted `a`); for `a > 1` where the density
+/// `a·x^(a−1)` reaches 2⁻¹⁵⁰, below which it rounds to 0 in f32.
+pub fn power_law(params: &Params) -> Result<Reference, String> {
+    let exponent = f32_scalar(params, "exponent")?;
+    let lowest = if exponent == 1.0 {
+        0.0
+    } else if exponent < 1.0 {
+        f64::from(f32::from_bits(1))
+    } else {
+        (2f64.powi(-150) / exponent).powf(1.0 / (exponent - 1.0))
+    };
+    let highest = f64::from(1.0f32 - f32::EPSILON / 2.0);
+    Ok(Box::new(move |u| {
+        u.powf(1.0 / exponent).clamp(lowest, highest)
+    }))
+}
+
 /// `x = −ln(1 − u(1 − e^(−k)))/λ`: through `ln_1p(u·expm1(−k))` below u = ½, and through
 /// `ln((1 − u) + u·e^(−k))` above, where `1 − u` is exact and the argument is far from 1.
 pub fn truncated_exponential(params: &Params) -> Result<Reference, String> {

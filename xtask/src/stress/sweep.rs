@@ -411,6 +411,6 @@ mod tests {
                 count += 1;
             }
         }
-        assert_eq!(count, 14, "the sweep's subjects");
+        assert_eq!(count, 17, "the sweep's subjects");
     }
 }
