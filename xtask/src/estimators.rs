@@ -23,7 +23,7 @@ use mc_estimate::{
     run_replicated_until, run_until,
 };
 use mc_hemisphere::LatLong;
-use mc_inversion::{Exponential, StandardNormal};
+use mc_inversion::{Exponential, PowerLaw, StandardNormal};
 use mc_qmc::{OpenInterval, Sequence, Sobol, SobolScramble, replicate_seed};
 use mc_rng::Pcg32;
 use statrs::function::erf::erfc;
@@ -810,6 +810,32 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
                 },
             ));
         }
+    }
+    // The calibrated path for an integrable singularity of infinite variance: importance
+    // sampling by the power law p(x) = ½x^(−1/2) (x = u²) turns x^(−1/2)·eˣ into 2eˣ, smooth in
+    // u, whose 8-replicate t-interval is calibrated. ∫₀¹ x^(−1/2)eˣ dx = √π·erfi(1). Open
+    // uniforms: at u = 0 both f and p are +∞.
+    if keep("rqmc-power-law-singularity") {
+        let base = stream("rqmc-power-law-singularity");
+        let sampler = PowerLaw::<F>::new(F::from_f64(0.5)).expect("valid exponent");
+        rows.extend(calibrate::<F>(
+            "rqmc-power-law-singularity",
+            "∫₀¹ x^(−1/2)eˣ by PowerLaw(1/2), u open, 8 scrambles × 512",
+            2.925_303_491_814_363,
+            seeds,
+            base,
+            true,
+            |s| {
+                let mut estimator = ImportanceSampled::new(sampler, |x: F| x.exp() / x.sqrt());
+                replicated(
+                    &mut estimator,
+                    |r| open_owen_replicate(replicate_seed(base, s), r),
+                    8,
+                    512,
+                )
+                .expect("positive counts")
+            },
+        ));
     }
     // The diagnostic that says so: the replicates' term variances disagree (variance_spread
     // > 1.25) for an integrand of infinite variance, and never for a smooth one.

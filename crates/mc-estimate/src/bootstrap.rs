@@ -45,7 +45,9 @@ pub const BOOTSTRAP_RESAMPLES: usize = 999;
 ///
 /// An integrand of infinite variance (x^(−1/2) at the cube's edge) has no calibrated interval
 /// at any number of replicates; [`crate::ReplicatedEstimate::has_unstable_variance`] flags
-/// it. Change variables instead (x = u² turns ∫₀¹ x^(−1/2) dx into ∫₀¹ 2 du).
+/// it. Change variables instead: importance sampling by the power law p(x) = a·x^(a−1)
+/// ([`mc_inversion::PowerLaw`], x = u^(1/a)) with a = 1/2 turns x^(−1/2)·g(x) into 2g(x), whose
+/// t-interval over 8 replicates is calibrated (the `rqmc-power-law-singularity` rows).
 ///
 /// The resamples come from one fixed PCG32 stream (four lanes), so the interval is a pure function of its
 /// arguments: the same means give the same interval on every platform, and adding a constant

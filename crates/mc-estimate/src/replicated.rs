@@ -139,8 +139,9 @@ impl ReplicatedEstimate {
     /// each, for the same budget) with `replicated_with_means` and take their bootstrap-t
     /// interval (`ReplicateMeans::bootstrap_t_interval`, feature `alloc`): calibrated on
     /// x^(−1/4) and on a call payoff after Φ⁻¹, where the t-interval over 8 replicates covers
-    /// 85–87%. For infinite variance ([`ReplicatedEstimate::has_unstable_variance`]), change
-    /// variables: no interval is calibrated.
+    /// 85–87%. For infinite variance ([`ReplicatedEstimate::has_unstable_variance`]), no
+    /// interval is calibrated: change variables, e.g. importance-sample an x^(−1/2) singularity
+    /// by `mc_inversion::PowerLaw` with exponent 1/2.
     pub fn is_fragile(&self) -> bool {
         !(libm::fabs(self.skewness) <= 2.0 * self.skewness_standard_error())
             || self.has_unstable_variance()
