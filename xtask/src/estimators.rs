@@ -813,14 +813,14 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
     }
     // The calibrated path for an integrable singularity of infinite variance: importance
     // sampling by the power law p(x) = ½x^(−1/2) (x = u²) turns x^(−1/2)·eˣ into 2eˣ, smooth in
-    // u, whose 8-replicate t-interval is calibrated. ∫₀¹ x^(−1/2)eˣ dx = √π·erfi(1). Open
-    // uniforms: at u = 0 both f and p are +∞.
+    // u, whose 8-replicate t-interval is calibrated. ∫₀¹ x^(−1/2)eˣ dx = √π·erfi(1). At u = 0
+    // the sample is the smallest positive float (PowerLaw::lowest_sample), where f/p is still 2.
     if keep("rqmc-power-law-singularity") {
         let base = stream("rqmc-power-law-singularity");
         let sampler = PowerLaw::<F>::new(F::from_f64(0.5)).expect("valid exponent");
         rows.extend(calibrate::<F>(
             "rqmc-power-law-singularity",
-            "∫₀¹ x^(−1/2)eˣ by PowerLaw(1/2), u open, 8 scrambles × 512",
+            "∫₀¹ x^(−1/2)eˣ by PowerLaw(1/2), 8 scrambles × 512",
             2.925_303_491_814_363,
             seeds,
             base,
@@ -829,7 +829,7 @@ pub fn rows<F: Float>(quick: bool, seed: u64, keep: &dyn Fn(&str) -> bool) -> Ve
                 let mut estimator = ImportanceSampled::new(sampler, |x: F| x.exp() / x.sqrt());
                 replicated(
                     &mut estimator,
-                    |r| open_owen_replicate(replicate_seed(base, s), r),
+                    |r| owen_replicate(replicate_seed(base, s), r),
                     8,
                     512,
                 )
