@@ -10,7 +10,7 @@ use rand::distr::Distribution;
 
 #[cfg(feature = "alloc")]
 use crate::{AliasTable, PiecewiseConstant1D, PiecewiseConstant2D, PiecewiseLinear1D};
-use crate::{Bilinear, Exponential, Linear, Tent, TruncatedExponential};
+use crate::{Bilinear, Exponential, Linear, PowerLaw, Tent, TruncatedExponential};
 #[cfg(feature = "alloc")]
 use crate::{BilinearSlice, IrregularPiecewiseLinear1D, PiecewiseBilinear2D};
 use crate::{LogNormal, Logistic, Normal, StandardNormal, TrimmedLogistic};
@@ -29,7 +29,7 @@ macro_rules! continuous {
     )*};
 }
 
-continuous!(Exponential, TruncatedExponential, Linear, Tent);
+continuous!(Exponential, TruncatedExponential, PowerLaw, Linear, Tent);
 continuous!(Normal, LogNormal, Logistic, TrimmedLogistic);
 
 impl<F: Float> Distribution<F> for StandardNormal {

@@ -2,7 +2,7 @@
 //! `cargo test -p mc-inversion --features rand --test rand_feature`.
 #![cfg(feature = "rand")]
 
-use mc_inversion::{AliasTable, Exponential, PiecewiseConstant2D, Tent};
+use mc_inversion::{AliasTable, Exponential, PiecewiseConstant2D, PowerLaw, Tent};
 use rand::RngExt;
 use rand::SeedableRng;
 
@@ -15,6 +15,15 @@ fn rng_sample_draws_through_the_inverse_cdf() {
     // σ/√n = 0.5/316: a 6σ band.
     assert!(
         (mean - 0.5).abs() <= 6.0 * 0.5 / (n as f64).sqrt(),
+        "mean {mean}"
+    );
+
+    // Beta(½, 1): mean a/(a + 1) = 1/3, σ² = a/((a + 1)²(a + 2)) = 4/45.
+    let power_law = PowerLaw::<f64>::new(0.5).unwrap();
+    let mean: f64 = (0..n).map(|_| rng.sample(power_law)).sum::<f64>() / n as f64;
+    let sigma = (4.0f64 / 45.0).sqrt();
+    assert!(
+        (mean - 1.0 / 3.0).abs() <= 6.0 * sigma / (n as f64).sqrt(),
         "mean {mean}"
     );
 
