@@ -16,8 +16,8 @@
 
 use mc_core::{Float, Vector3};
 use mc_estimate::{
-    Antithetic, ConfidenceInterval, ControlVariate, DirectLighting, EnvironmentLight, Estimate,
-    Estimator, ImportanceSampled, Light, LightingStrategy, MisHeuristic, NonFinitePolicy,
+    Accumulator, Antithetic, ConfidenceInterval, ControlVariate, DirectLighting, EnvironmentLight,
+    Estimate, Estimator, ImportanceSampled, Light, LightingStrategy, MisHeuristic, NonFinitePolicy,
     PolygonSampling, RectangleLight, SphereLight, StoppingRule, StratifiedInterval, TriangleLight,
     UniformBox, UniformInterval, replicated, replicated_with_diagnostics, replicated_with_means,
     run_replicated_until, run_until,
@@ -84,8 +84,7 @@ fn calibrate<F: Float>(
     mut run: impl FnMut(u64) -> Estimate,
 ) -> Vec<Row> {
     let mut covered = 0u64;
-    let mut sum = 0.0;
-    let mut sum_squares = 0.0;
+    let mut values = Accumulator::new();
     let mut sum_standard_error = 0.0;
     for seed in 0..seeds {
         let estimate = run(base_seed.wrapping_mul(1_000_003).wrapping_add(seed));
@@ -95,13 +94,11 @@ fn calibrate<F: Float>(
         if interval.contains(truth) {
             covered += 1;
         }
-        sum += estimate.value;
-        sum_squares += estimate.value * estimate.value;
+        values.push(estimate.value);
         sum_standard_error += estimate.standard_error();
     }
     let s = seeds as f64;
-    let mean = sum / s;
-    let spread = ((sum_squares - s * mean * mean).max(0.0) / (s - 1.0)).sqrt();
+    let (mean, spread) = (values.mean(), values.sample_variance().sqrt());
     let coverage = covered as f64 / s;
     let ratio = (sum_standard_error / s) / spread;
     let log_ratio_sigma = 1.0 / (2.0 * (s - 1.0)).sqrt();
@@ -174,30 +171,24 @@ fn calibrate_interval<F: Float>(
     max_width_ratio: Option<f64>,
     mut run: impl FnMut(u64) -> (f64, ConfidenceInterval, ConfidenceInterval),
 ) -> Vec<Row> {
-    let (mut covered, mut sum, mut sum_squares) = (0u64, 0.0, 0.0);
-    let (mut ratio_sum, mut ratio_squares) = (0.0, 0.0);
+    let mut covered = 0u64;
+    let (mut values, mut ratios) = (Accumulator::new(), Accumulator::new());
     for seed in 0..seeds {
         let (value, interval, t_interval) =
             run(base_seed.wrapping_mul(1_000_003).wrapping_add(seed));
         covered += u64::from(interval.contains(truth));
-        sum += value;
-        sum_squares += value * value;
-        let ratio = interval.half_width() / t_interval.half_width();
-        ratio_sum += ratio;
-        ratio_squares += ratio * ratio;
+        values.push(value);
+        ratios.push(interval.half_width() / t_interval.half_width());
     }
     let s = seeds as f64;
     let coverage = covered as f64 / s;
-    let mean = sum / s;
-    let spread = ((sum_squares - s * mean * mean).max(0.0) / (s - 1.0)).sqrt();
-    let z = (mean - truth) / (spread / s.sqrt());
+    let z = (values.mean() - truth) / (values.sample_variance().sqrt() / s.sqrt());
     let mut rows = vec![
         coverage_row::<F>(name, params, coverage, seeds),
         z_score_row::<F>(name, params, z, seeds),
     ];
     if let Some(bound) = max_width_ratio {
-        let ratio = ratio_sum / s;
-        let ratio_spread = ((ratio_squares - s * ratio * ratio).max(0.0) / (s - 1.0)).sqrt();
+        let (ratio, ratio_spread) = (ratios.mean(), ratios.sample_variance().sqrt());
         rows.push(row(
             name,
             params,
@@ -226,19 +217,16 @@ fn calibrate_adaptive<F: Float>(
     mut run: impl FnMut(u64) -> (bool, u64),
 ) -> Vec<Row> {
     let mut within = 0u64;
-    let (mut sum, mut sum_squares) = (0.0, 0.0);
+    let mut ratios = Accumulator::new();
     for seed in 0..seeds {
         let (hit, calls) = run(base_seed.wrapping_mul(1_000_003).wrapping_add(seed));
         within += u64::from(hit);
-        let ratio = calls as f64 / oracle;
-        sum += ratio;
-        sum_squares += ratio * ratio;
+        ratios.push(calls as f64 / oracle);
     }
     let s = seeds as f64;
     let fraction = within as f64 / s;
     let fraction_sigma = (0.95 * 0.05 / s).sqrt();
-    let mean = sum / s;
-    let spread = ((sum_squares - s * mean * mean).max(0.0) / (s - 1.0)).sqrt();
+    let (mean, spread) = (ratios.mean(), ratios.sample_variance().sqrt());
     vec![
         row(
             name,

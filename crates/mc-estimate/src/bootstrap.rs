@@ -4,7 +4,7 @@ use alloc::vec::Vec;
 
 use mc_rng::Pcg32Lanes;
 
-use crate::{ConfidenceInterval, EstimateError};
+use crate::{Accumulator, ConfidenceInterval, EstimateError};
 
 /// The number of bootstrap resamples [`bootstrap_t_interval`] is usually called with: B = 999,
 /// so that (B + 1)·0.025 is a whole number and the 95% quantiles are order statistics.
@@ -92,18 +92,21 @@ pub fn bootstrap_t_interval(
     }
     // k = ⌊(B + 1)(1 − level)/2⌋ resamples in each tail; k ≥ 1 ⇔ B ≥ ⌈2/(1 − level)⌉ − 1. The
     // 10⁻⁹ keeps 1 − 0.95 = 0.0500…04 from costing a whole resample.
-    let tail = |b: usize| libm::floor((b as f64 + 1.0) * (1.0 - level) / 2.0 + 1e-9);
-    if tail(resamples) < 1.0 {
+    let tail = libm::floor((resamples as f64 + 1.0) * (1.0 - level) / 2.0 + 1e-9);
+    if tail < 1.0 {
         let minimum = libm::ceil(2.0 / (1.0 - level) - 1e-9) as usize - 1;
         return Err(EstimateError::TooFewResamples { resamples, minimum });
     }
-    let k = tail(resamples) as usize;
+    let k = tail as usize;
 
     let r = count as f64;
-    let mean = replicate_means.iter().sum::<f64>() / r;
+    // The mean and standard error of the t-interval over the same means.
+    let mut moments = Accumulator::new();
+    moments.extend_from_slice(replicate_means);
+    let mean = moments.mean();
+    let standard_error = libm::sqrt(moments.variance_of_mean());
     // Deviations from the mean, so that the resamples' sums do not cancel.
     let deviations: Vec<f64> = replicate_means.iter().map(|y| y - mean).collect();
-    let standard_error = libm::sqrt(sum_of_squares(&deviations) / (r - 1.0) / r);
     if standard_error == 0.0 {
         return Ok(ConfidenceInterval {
             lower: mean,
@@ -161,12 +164,4 @@ pub fn bootstrap_t_interval(
 #[inline]
 fn resample_index(draw: u32, count: usize) -> usize {
     ((u64::from(draw) * count as u64) >> 32) as usize
-}
-
-/// Σ dᵢ² − (Σ dᵢ)²/n, the sum of squared deviations (the dᵢ are already centred, so the
-/// correction only removes the mean's rounding).
-fn sum_of_squares(deviations: &[f64]) -> f64 {
-    let n = deviations.len() as f64;
-    let sum = deviations.iter().sum::<f64>();
-    (deviations.iter().map(|d| d * d).sum::<f64>() - sum * sum / n).max(0.0)
 }
